@@ -1,0 +1,16 @@
+#pragma once
+// The `tagmesh` subcommands: one file each, registered by main().
+#include <CLI/CLI.hpp>
+
+namespace tagmesh::app {
+
+struct GlobalOptions {
+  bool verbose = false;
+  bool quiet = false;
+};
+
+void addPhantomCommand(CLI::App& app, const GlobalOptions& global);
+void addGenericModelCommand(CLI::App& app, const GlobalOptions& global);
+void addDemoCommand(CLI::App& app, const GlobalOptions& global);
+
+} // namespace tagmesh::app

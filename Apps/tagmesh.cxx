@@ -1,0 +1,42 @@
+// tagmesh: tagged cardiac MRI to a fitted LV mesh and its material markers.
+// Exit codes: 0 success, 2 bad input (one-line message), 1 internal failure.
+#include "Commands.h"
+
+#include "tagmesh/segmentation/Error.h"
+#include "tagmesh/segmentation/Version.h"
+
+#include <iostream>
+
+int main(int argc, char** argv)
+{
+  CLI::App app{"TagMesh: tagged cardiac MRI -> fitted left-ventricle surface and volume meshes with material markers.\n"
+               "Example: tagmesh demo -o demo-output"};
+  app.name("tagmesh");
+  app.set_version_flag("--version", std::string("tagmesh ") + TAGMESH_VERSION);
+  app.require_subcommand(1);
+  tagmesh::app::GlobalOptions global;
+  app.add_flag("-v,--verbose", global.verbose, "Print more detail");
+  app.add_flag("-q,--quiet", global.quiet, "Print nothing but errors; no progress bar");
+  tagmesh::app::addPhantomCommand(app, global);
+  tagmesh::app::addGenericModelCommand(app, global);
+  tagmesh::app::addDemoCommand(app, global);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "tagmesh: error: " << e.what() << " (see tagmesh --help)\n";
+    return 2;
+  } catch (const tagmesh::Error& e) {
+    std::cerr << "tagmesh: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "tagmesh: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.16)
+# C is required: Debian's VTK configuration probes C compilers.
+project(TagMesh VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BUILD_SHARED_LIBS "Build the TagMesh modules as shared libraries" ON)
+option(TAGMESH_BUILD_TESTING "Build TagMesh tests" ON)
+
+include(GNUInstallDirs)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(TagMeshModule)
+
+# Modules in dependency order. Each module.cmake declares what it needs;
+# tagmesh_collect_requirements() gathers the union so each package is found once.
+set(TAGMESH_MODULES Segmentation Landmarks Deformation)
+tagmesh_collect_requirements(${TAGMESH_MODULES})
+tagmesh_find_dependencies()
+find_package(Threads REQUIRED)
+
+configure_file(cmake/Version.h.in ${PROJECT_BINARY_DIR}/include/tagmesh/segmentation/Version.h @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/include/tagmesh/segmentation/Version.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tagmesh/segmentation)
+
+if(TAGMESH_BUILD_TESTING)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+foreach(module IN LISTS TAGMESH_MODULES)
+  tagmesh_module(${module})
+endforeach()
+
+add_subdirectory(Testing/Phantom)
+add_subdirectory(Apps)
+if(TAGMESH_BUILD_TESTING)
+  add_subdirectory(Testing)
+endif()
+
+tagmesh_install_package()

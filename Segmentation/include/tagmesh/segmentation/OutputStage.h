@@ -1,0 +1,36 @@
+#pragma once
+// Atomic outputs: every file of a run is written into a hidden staging folder inside the
+// output folder and moved into place only by commit(). A run that throws (or is killed)
+// before commit() leaves the output folder exactly as it was.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace tagmesh {
+
+class OutputStage {
+public:
+  /// Creates `outputDir` if needed (removed again if the run fails and it was created here).
+  explicit OutputStage(const std::filesystem::path& outputDir);
+  ~OutputStage();
+  OutputStage(const OutputStage&) = delete;
+  OutputStage& operator=(const OutputStage&) = delete;
+
+  /// Staging path for `relative` (parent folders created); write the file there.
+  std::filesystem::path path(const std::filesystem::path& relative);
+  /// Moves every staged top-level entry into the output folder, replacing older ones.
+  void commit();
+
+  const std::filesystem::path& outputDir() const { return outputDir_; }
+
+private:
+  std::filesystem::path outputDir_;
+  std::filesystem::path stageDir_;
+  bool createdOutputDir_ = false;
+  bool committed_ = false;
+};
+
+/// Writes `text` to `path` through a temporary sibling and a rename.
+void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
+
+} // namespace tagmesh

@@ -1,0 +1,83 @@
+#include "tagmesh/segmentation/OutputStage.h"
+
+#include "tagmesh/segmentation/Error.h"
+
+#include <fstream>
+#include <system_error>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace tagmesh {
+
+OutputStage::OutputStage(const fs::path& outputDir) : outputDir_(outputDir)
+{
+  std::error_code ec;
+  if (fs::exists(outputDir_, ec)) {
+    if (!fs::is_directory(outputDir_, ec))
+      throw Error("output folder " + outputDir_.string() + " exists and is not a folder");
+  } else {
+    if (!fs::create_directories(outputDir_, ec) || ec)
+      throw Error("cannot create output folder " + outputDir_.string() + ": " + ec.message());
+    createdOutputDir_ = true;
+  }
+  stageDir_ = outputDir_ / (".tagmesh-stage-" + std::to_string(::getpid()));
+  fs::remove_all(stageDir_, ec);
+  if (!fs::create_directory(stageDir_, ec) || ec) {
+    if (createdOutputDir_)
+      fs::remove(outputDir_, ec);
+    throw Error("cannot write into output folder " + outputDir_.string() + " (permission denied?)");
+  }
+}
+
+OutputStage::~OutputStage()
+{
+  std::error_code ec;
+  fs::remove_all(stageDir_, ec);
+  if (!committed_ && createdOutputDir_)
+    fs::remove(outputDir_, ec); // only succeeds when still empty
+}
+
+fs::path OutputStage::path(const fs::path& relative)
+{
+  const fs::path p = stageDir_ / relative;
+  std::error_code ec;
+  fs::create_directories(p.parent_path(), ec);
+  if (ec)
+    throw Error("cannot create folder " + p.parent_path().string() + ": " + ec.message());
+  return p;
+}
+
+void OutputStage::commit()
+{
+  for (const auto& entry : fs::directory_iterator(stageDir_)) {
+    const fs::path target = outputDir_ / entry.path().filename();
+    std::error_code ec;
+    fs::remove_all(target, ec);
+    fs::rename(entry.path(), target, ec);
+    if (ec)
+      throw Error("cannot move " + entry.path().string() + " to " + target.string() + ": " + ec.message());
+  }
+  committed_ = true;
+}
+
+void writeFileAtomically(const fs::path& path, const std::string& text)
+{
+  const fs::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out)
+      throw Error("cannot write " + path.string());
+    out << text;
+    if (!out.flush())
+      throw Error("cannot write " + path.string() + " (disk full?)");
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw Error("cannot write " + path.string());
+  }
+}
+
+} // namespace tagmesh

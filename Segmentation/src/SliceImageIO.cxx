@@ -1,0 +1,232 @@
+#include "tagmesh/segmentation/SliceImageIO.h"
+
+#include "ItkImageFiles.h"
+#include "tagmesh/segmentation/Error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace fs = std::filesystem;
+
+namespace tagmesh {
+namespace {
+
+using detail::DicomTags;
+using detail::RawImage;
+
+std::string fmt(double v)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6f", v);
+  std::string s(buf);
+  s.erase(s.find_last_not_of('0') + 1);
+  if (s.back() == '.')
+    s.pop_back();
+  return s == "-0" ? "0" : s;
+}
+
+void checkFrames(const SliceImage& image, const std::string& what)
+{
+  validateSliceGeometry(image.geometry, what);
+  const std::size_t n = static_cast<std::size_t>(image.geometry.columns) * image.geometry.rows;
+  if (image.frames.empty())
+    throw Error(what + ": no frames to write");
+  if (image.triggerTimes.size() != image.frames.size())
+    throw Error(what + ": one trigger time per frame is required");
+  for (const auto& f : image.frames)
+    if (f.size() != n)
+      throw Error(what + ": frame size does not match the slice geometry");
+}
+
+RawImage rawFromGeometry(const SliceGeometry& g, std::size_t frames)
+{
+  RawImage raw;
+  raw.size = {static_cast<std::size_t>(g.columns), static_cast<std::size_t>(g.rows), 1, frames};
+  const Eigen::Vector3d n = g.normal();
+  for (int r = 0; r < 3; ++r) {
+    raw.origin[r] = g.origin[r];
+    raw.direction[3 * r + 0] = g.rowDirection[r];
+    raw.direction[3 * r + 1] = g.columnDirection[r];
+    raw.direction[3 * r + 2] = n[r];
+  }
+  raw.spacing = {g.columnSpacing, g.rowSpacing, g.thickness, 1.0};
+  return raw;
+}
+
+SliceGeometry geometryFromRaw(const RawImage& raw)
+{
+  SliceGeometry g;
+  g.columns = static_cast<int>(raw.size[0]);
+  g.rows = static_cast<int>(raw.size[1]);
+  g.origin = {raw.origin[0], raw.origin[1], raw.origin[2]};
+  g.rowDirection = {raw.direction[0], raw.direction[3], raw.direction[6]};
+  g.columnDirection = {raw.direction[1], raw.direction[4], raw.direction[7]};
+  g.columnSpacing = raw.spacing[0];
+  g.rowSpacing = raw.spacing[1];
+  g.thickness = raw.spacing[2];
+  return g;
+}
+
+std::string tag(const DicomTags& t, const char* key)
+{
+  const auto it = t.find(key);
+  return it == t.end() ? std::string() : it->second;
+}
+
+struct DicomFrame {
+  double triggerTime = 0;
+  int instance = 0;
+  fs::path file;
+  SliceGeometry geometry;
+  std::vector<std::uint16_t> pixels;
+  std::string series;
+};
+
+DicomFrame readDicomFrame(const fs::path& file)
+{
+  DicomTags tags;
+  RawImage raw = detail::readDicomImage(file.string(), tags);
+  if (tag(tags, "0020|0037").empty() || tag(tags, "0020|0032").empty())
+    throw Error(file.string() + ": missing ImagePositionPatient or ImageOrientationPatient");
+  if (tag(tags, "0028|0030").empty())
+    throw Error(file.string() + ": missing PixelSpacing");
+  if (raw.size[2] != 1)
+    throw Error(file.string() + ": multi-frame DICOM is not supported, expected one image per file");
+  DicomFrame f;
+  f.file = file;
+  f.geometry = geometryFromRaw(raw);
+  const std::string thick = tag(tags, "0018|0050");
+  if (!thick.empty())
+    f.geometry.thickness = std::atof(thick.c_str());
+  validateSliceGeometry(f.geometry, file.string());
+  f.triggerTime = std::atof(tag(tags, "0018|1060").c_str());
+  f.instance = std::atoi(tag(tags, "0020|0013").c_str());
+  f.series = tag(tags, "0020|000e");
+  f.pixels = std::move(raw.pixels);
+  return f;
+}
+
+bool isMetaImage(const fs::path& p)
+{
+  const std::string e = p.extension().string();
+  return e == ".mha" || e == ".mhd";
+}
+
+} // namespace
+
+void writeDicomSeries(const SliceImage& image, const DicomIdentity& id, const fs::path& dir)
+{
+  checkFrames(image, dir.string());
+  if (id.studyUid.empty() || id.seriesUid.empty() || id.frameOfReferenceUid.empty())
+    throw Error(dir.string() + ": study, series and frame-of-reference UIDs are required");
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  const SliceGeometry& g = image.geometry;
+  for (int k = 0; k < image.frameCount(); ++k) {
+    RawImage raw = rawFromGeometry(g, 1);
+    raw.pixels = image.frames[k];
+    const std::string instance = std::to_string(k + 1);
+    const DicomTags tags = {
+        {"0008|0016", "1.2.840.10008.5.1.4.1.1.4"}, // MR Image Storage
+        {"0008|0018", id.seriesUid + "." + instance},
+        {"0008|0020", id.studyDate},
+        {"0008|0021", id.studyDate},
+        {"0008|0030", "120000"},
+        {"0008|0060", "MR"},
+        {"0008|0070", "TagMesh"},
+        {"0008|1030", id.studyDescription},
+        {"0008|103e", id.seriesDescription},
+        {"0010|0010", id.patientName},
+        {"0010|0020", id.patientId},
+        {"0018|0050", fmt(g.thickness)},
+        {"0018|1060", fmt(image.triggerTimes[k])},
+        {"0018|5100", "HFS"},
+        {"0020|000d", id.studyUid},
+        {"0020|000e", id.seriesUid},
+        {"0020|0011", std::to_string(id.seriesNumber)},
+        {"0020|0013", instance},
+        {"0020|0052", id.frameOfReferenceUid},
+        {"0020|1041", fmt(g.origin.dot(g.normal()))},
+    };
+    char name[32];
+    std::snprintf(name, sizeof name, "IM_%04d.dcm", k + 1);
+    detail::writeDicomImage(raw, tags, (dir / name).string());
+  }
+}
+
+SliceImage readDicomSeries(const fs::path& dir)
+{
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw Error(dir.string() + ": not a DICOM folder");
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_regular_file())
+      files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  std::vector<DicomFrame> frames;
+  for (const auto& f : files)
+    if (detail::isDicomFile(f.string()))
+      frames.push_back(readDicomFrame(f));
+  if (frames.empty())
+    throw Error(dir.string() + ": no DICOM images found");
+  const DicomFrame& first = frames.front();
+  for (const auto& f : frames) {
+    if (f.series != first.series)
+      throw Error(dir.string() + ": holds more than one series (" + first.series + ", " + f.series + ")");
+    const SliceGeometry& a = first.geometry;
+    const SliceGeometry& b = f.geometry;
+    if (a.columns != b.columns || a.rows != b.rows)
+      throw Error(f.file.string() + ": image size differs from the rest of the series");
+    if ((a.origin - b.origin).norm() > 1e-3 || (a.rowDirection - b.rowDirection).norm() > 1e-4 ||
+        (a.columnDirection - b.columnDirection).norm() > 1e-4)
+      throw Error(f.file.string() + ": slice position or orientation differs from the rest of the series");
+  }
+  std::stable_sort(frames.begin(), frames.end(), [](const DicomFrame& a, const DicomFrame& b) {
+    return a.triggerTime != b.triggerTime ? a.triggerTime < b.triggerTime : a.instance < b.instance;
+  });
+  SliceImage out;
+  out.geometry = first.geometry;
+  for (auto& f : frames) {
+    out.triggerTimes.push_back(f.triggerTime);
+    out.frames.push_back(std::move(f.pixels));
+  }
+  return out;
+}
+
+void writeSliceVolume(const SliceImage& image, const fs::path& path)
+{
+  checkFrames(image, path.string());
+  RawImage raw = rawFromGeometry(image.geometry, image.frames.size());
+  raw.origin[3] = image.triggerTimes.front();
+  const int n = image.frameCount();
+  const double dt = n > 1 ? (image.triggerTimes.back() - image.triggerTimes.front()) / (n - 1) : 1.0;
+  raw.spacing[3] = dt > 0 ? dt : 1.0;
+  for (const auto& f : image.frames)
+    raw.pixels.insert(raw.pixels.end(), f.begin(), f.end());
+  detail::writeVolumeImage(raw, path.string(), isMetaImage(path));
+}
+
+SliceImage readSliceVolume(const fs::path& path)
+{
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    throw Error(path.string() + ": no such image file");
+  const RawImage raw = detail::readVolumeImage(path.string(), isMetaImage(path));
+  if (raw.size[2] != 1)
+    throw Error(path.string() + ": expected one 2D slice through time (x, y, 1, t), found " +
+                std::to_string(raw.size[2]) + " slices");
+  SliceImage out;
+  out.geometry = geometryFromRaw(raw);
+  validateSliceGeometry(out.geometry, path.string());
+  const std::size_t n = raw.size[0] * raw.size[1];
+  for (std::size_t k = 0; k < raw.size[3]; ++k) {
+    out.frames.emplace_back(raw.pixels.begin() + k * n, raw.pixels.begin() + (k + 1) * n);
+    out.triggerTimes.push_back(raw.origin[3] + k * raw.spacing[3]);
+  }
+  return out;
+}
+
+} // namespace tagmesh

@@ -1,0 +1,141 @@
+#include "tagmesh/segmentation/StudyManifest.h"
+
+#include "tagmesh/segmentation/Error.h"
+#include "tagmesh/segmentation/OutputStage.h"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace tagmesh {
+
+const char* toString(SliceRole role) { return role == SliceRole::SA ? "SA" : "LA"; }
+
+SliceRole parseSliceRole(const std::string& text, const std::string& what)
+{
+  if (text == "SA")
+    return SliceRole::SA;
+  if (text == "LA")
+    return SliceRole::LA;
+  throw Error(what + ": role must be \"SA\" or \"LA\", found \"" + text + "\"");
+}
+
+namespace {
+
+template <typename T>
+T field(const json& j, const char* key, const std::string& where, T fallback, bool required)
+{
+  if (!j.contains(key)) {
+    if (required)
+      throw Error(where + ": missing field \"" + key + "\"");
+    return fallback;
+  }
+  try {
+    return j.at(key).get<T>();
+  } catch (const json::exception&) {
+    throw Error(where + ": field \"" + key + "\" has the wrong type");
+  }
+}
+
+} // namespace
+
+StudyManifest readStudyManifest(const fs::path& pathIn)
+{
+  std::error_code ec;
+  fs::path path = pathIn;
+  if (fs::is_directory(path, ec))
+    path /= "study.json";
+  if (!fs::is_regular_file(path, ec))
+    throw Error(path.string() + ": no such study manifest");
+  std::ifstream in(path);
+  json j;
+  try {
+    in >> j;
+  } catch (const json::exception& e) {
+    throw Error(path.string() + ": not valid JSON (" + std::string(e.what()) + ")");
+  }
+  const std::string where = path.string();
+  if (!j.is_object())
+    throw Error(where + ": expected a JSON object");
+  StudyManifest s;
+  s.rrInterval = field<double>(j, "rr_interval_ms", where, 0.0, false);
+  s.endDiastolicFrame = field<int>(j, "end_diastolic_frame", where, 0, false);
+  if (!j.contains("slices") || !j["slices"].is_array() || j["slices"].empty())
+    throw Error(where + ": field \"slices\" must be a non-empty array");
+  const fs::path dir = path.parent_path();
+  for (std::size_t i = 0; i < j["slices"].size(); ++i) {
+    const json& js = j["slices"][i];
+    const std::string w = where + ": slices[" + std::to_string(i) + "]";
+    if (!js.is_object())
+      throw Error(w + ": expected an object");
+    StudySlice sl;
+    sl.name = field<std::string>(js, "name", w, "", true);
+    sl.role = parseSliceRole(field<std::string>(js, "role", w, "", true), w);
+    sl.file = field<std::string>(js, "file", w, "", false);
+    sl.dicom = field<std::string>(js, "dicom", w, "", false);
+    if (sl.file.empty() && sl.dicom.empty())
+      throw Error(w + ": needs \"file\" (NIfTI/MHA) or \"dicom\" (folder)");
+    if (!sl.file.empty() && !fs::exists(dir / sl.file, ec))
+      throw Error(w + ": file " + (dir / sl.file).string() + " does not exist");
+    if (!sl.dicom.empty() && !fs::is_directory(dir / sl.dicom, ec))
+      throw Error(w + ": DICOM folder " + (dir / sl.dicom).string() + " does not exist");
+    sl.frames = field<int>(js, "frames", w, 0, false);
+    sl.triggerTimes = field<std::vector<double>>(js, "trigger_times_ms", w, {}, false);
+    sl.tagSpacing = field<double>(js, "tag_spacing_mm", w, 0.0, false);
+    sl.tagAngles = field<std::vector<double>>(js, "tag_angles_deg", w, {}, false);
+    if (sl.frames < 0 || sl.tagSpacing < 0)
+      throw Error(w + ": frames and tag_spacing_mm must not be negative");
+    if (!sl.triggerTimes.empty() && sl.frames && static_cast<int>(sl.triggerTimes.size()) != sl.frames)
+      throw Error(w + ": trigger_times_ms must have one entry per frame");
+    for (const auto& other : s.slices)
+      if (other.name == sl.name)
+        throw Error(w + ": duplicate slice name \"" + sl.name + "\"");
+    s.slices.push_back(std::move(sl));
+  }
+  if (j.contains("generator") && j["generator"].is_object())
+    for (auto it = j["generator"].begin(); it != j["generator"].end(); ++it)
+      s.generator[it.key()] = it.value().is_string() ? it.value().get<std::string>() : it.value().dump();
+  return s;
+}
+
+std::string studyManifestToJson(const StudyManifest& s)
+{
+  json j;
+  j["format"] = "tagmesh-study";
+  j["version"] = 1;
+  j["coordinates"] = "patient LPS, mm";
+  j["rr_interval_ms"] = s.rrInterval;
+  j["end_diastolic_frame"] = s.endDiastolicFrame;
+  json slices = json::array();
+  for (const auto& sl : s.slices) {
+    json js;
+    js["name"] = sl.name;
+    js["role"] = toString(sl.role);
+    if (!sl.file.empty())
+      js["file"] = sl.file;
+    if (!sl.dicom.empty())
+      js["dicom"] = sl.dicom;
+    js["frames"] = sl.frames;
+    if (!sl.triggerTimes.empty())
+      js["trigger_times_ms"] = sl.triggerTimes;
+    if (sl.tagSpacing > 0)
+      js["tag_spacing_mm"] = sl.tagSpacing;
+    if (!sl.tagAngles.empty())
+      js["tag_angles_deg"] = sl.tagAngles;
+    slices.push_back(js);
+  }
+  j["slices"] = slices;
+  if (!s.generator.empty())
+    j["generator"] = s.generator;
+  return j.dump(2) + "\n";
+}
+
+void writeStudyManifest(const StudyManifest& s, const fs::path& path)
+{
+  writeFileAtomically(path, studyManifestToJson(s));
+}
+
+} // namespace tagmesh

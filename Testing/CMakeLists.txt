@@ -1,0 +1,8 @@
+# Cross-module tests: the installed package used from a downstream project.
+add_test(NAME Install.DownstreamFindPackage
+  COMMAND ${CMAKE_COMMAND}
+    -DTAGMESH_BINARY_DIR=${PROJECT_BINARY_DIR}
+    -DDOWNSTREAM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/Install/downstream
+    -DWORK_DIR=${PROJECT_BINARY_DIR}/Testing/install-test
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/Install/RunDownstream.cmake)
+set_tests_properties(Install.DownstreamFindPackage PROPERTIES TIMEOUT 600)

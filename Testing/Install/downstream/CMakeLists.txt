@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.16)
+project(TagMeshDownstream C CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(TagMesh REQUIRED COMPONENTS Deformation)
+add_executable(downstream main.cxx)
+target_link_libraries(downstream PRIVATE TagMesh::Deformation)

@@ -1,0 +1,22 @@
+#pragma once
+// Image formation of one slice frame: each pixel averages the signal over its in-plane area
+// (2 x 2 samples) and the slice profile (4 samples through the thickness: partial volume
+// and through-plane averaging), then gets Rician noise (magnitude of complex Gaussian noise)
+// and is stored as a 12-bit value (signal 1.0 = 1000).
+#include "tagmesh/phantom/Anatomy.h"
+#include "tagmesh/phantom/ImagingPlan.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace tagmesh::phantom {
+
+constexpr double kIntensityScale = 1000.0;
+
+/// Noise-free signal image (row-major, rows x columns) of `slice` at time t.
+std::vector<double> renderSignal(const Anatomy& anatomy, const ImagingPlan& plan, const PlannedSlice& slice, double t);
+
+/// Adds Rician noise with sigma = 0.35 / snr (0.35: myocardial signal) and quantises.
+std::vector<std::uint16_t> addNoiseAndQuantize(const std::vector<double>& signal, double snr, std::uint64_t seed);
+
+} // namespace tagmesh::phantom
