@@ -135,6 +135,7 @@ void writeDicomSeries(const SliceImage& image, const DicomIdentity& id, const fs
         {"0008|0021", id.studyDate},
         {"0008|0030", "120000"},
         {"0008|0060", "MR"},
+        {"0028|0004", "MONOCHROME2"},
         {"0008|0070", "TagMesh"},
         {"0008|1030", id.studyDescription},
         {"0008|103e", id.seriesDescription},

@@ -1,7 +1,7 @@
 #pragma once
 // Exact endo- and epicardial contours: where the deformed surfaces cross a slice's centre
 // plane at time t, found by rays from a point inside the LV cavity in that plane, resampled
-// evenly (about 1 mm apart). SA contours are closed; LA contours are open curves whose ends
+// evenly (1.5 mm apart by default). SA contours are closed; LA contours are open curves whose ends
 // lie on the base plane.
 #include "tagmesh/phantom/ImagingPlan.h"
 #include "tagmesh/phantom/SubjectHeart.h"
@@ -18,6 +18,6 @@ struct TruthContour {
 };
 
 TruthContour truthContour(const SubjectHeart& heart, const PlannedSlice& slice, double t, Wall wall,
-                          double spacing = 1.0);
+                          double spacing = 1.5);
 
 } // namespace tagmesh::phantom

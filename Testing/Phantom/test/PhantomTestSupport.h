@@ -1,0 +1,46 @@
+#pragma once
+// Shared helpers of the phantom tests: temporary folders and running the tagmesh command.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+namespace tagmesh::test {
+
+inline std::filesystem::path tempDir(const std::string& name)
+{
+  const char* base = std::getenv("TAGMESH_TEST_TMP");
+  std::filesystem::path p = std::filesystem::path(base ? base : "/tmp") / ("tagmesh-" + name);
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p.parent_path());
+  return p;
+}
+
+struct CommandResult {
+  int exitCode = -1;
+  std::string err;
+};
+
+/// Runs `tagmesh <args>` with stdout discarded and stderr captured.
+inline CommandResult runTagmesh(const std::string& args)
+{
+  const std::filesystem::path errFile = tempDir("stderr.txt");
+  const std::string cmd = std::string(TAGMESH_EXE) + " " + args + " >/dev/null 2>" + errFile.string();
+  const int status = std::system(cmd.c_str());
+  CommandResult r;
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (FILE* f = std::fopen(errFile.c_str(), "r")) {
+    char buf[4096];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0)
+      r.err.append(buf, n);
+    std::fclose(f);
+  }
+  return r;
+}
+
+inline std::filesystem::path exampleData() { return std::filesystem::path(TAGMESH_SOURCE_DIR) / "ExampleData"; }
+
+} // namespace tagmesh::test
