@@ -47,6 +47,10 @@ void addPhantomCommand(CLI::App& app, const GlobalOptions& global)
                 << " mL, ES " << formatNumber(sum.esCavityMl, 1) << " mL, EF "
                 << formatNumber(100 * sum.ejectionFraction, 1) << "%, myocardium "
                 << formatNumber(sum.myocardialVolumeMl, 1) << " mL (" << formatNumber(sum.seconds, 1) << " s)\n";
+    if (global.verbose)
+      std::cout << "  subject, tag origin and volumes per frame: " << args->out << "/truth/subject.json\n"
+                << "  true contours: " << args->out << "/truth/contours.csv, markers: " << args->out
+                << "/truth/markers.csv, surfaces: " << args->out << "/truth/surface_fNN.vtp\n";
   });
 }
 

@@ -14,6 +14,7 @@ int main(int argc, char** argv)
   app.name("tagmesh");
   app.set_version_flag("--version", std::string("tagmesh ") + TAGMESH_VERSION);
   app.require_subcommand(1);
+  app.fallthrough(); // --quiet and --verbose also work after the subcommand
   tagmesh::app::GlobalOptions global;
   app.add_flag("-v,--verbose", global.verbose, "Print more detail");
   app.add_flag("-q,--quiet", global.quiet, "Print nothing but errors; no progress bar");

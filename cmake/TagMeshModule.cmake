@@ -102,6 +102,7 @@ endfunction()
 function(tagmesh_add_gtest name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Support)
   target_compile_definitions(${name} PRIVATE
     TAGMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     TAGMESH_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

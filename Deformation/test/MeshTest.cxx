@@ -3,6 +3,8 @@
 #include "tagmesh/deformation/MeshMeasures.h"
 #include "tagmesh/segmentation/Error.h"
 
+#include "tagmesh/test/TestSupport.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +12,7 @@
 
 namespace fs = std::filesystem;
 using namespace tagmesh;
+using tagmesh::test::errorOf;
 
 namespace {
 
@@ -21,16 +24,6 @@ TriangleMesh octahedron(double r)
   m.F.resize(8, 3);
   m.F << 0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5;
   return m;
-}
-
-std::string errorOf(const std::function<void()>& f)
-{
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
 }
 
 } // namespace

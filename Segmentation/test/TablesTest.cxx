@@ -7,12 +7,15 @@
 #include "tagmesh/segmentation/SliceGeometry.h"
 #include "tagmesh/segmentation/StudyManifest.h"
 
+#include "tagmesh/test/TestSupport.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 
 namespace fs = std::filesystem;
 using namespace tagmesh;
+using tagmesh::test::errorOf;
 
 namespace {
 
@@ -21,16 +24,6 @@ fs::path temp(const std::string& name)
   const fs::path p = fs::temp_directory_path() / ("tagmesh-seg-" + name);
   fs::remove_all(p);
   return p;
-}
-
-std::string errorOf(const std::function<void()>& f)
-{
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
 }
 
 } // namespace

@@ -1,5 +1,5 @@
 // ExampleData's generic model: what the generator produces, and the kind of mesh it claims.
-#include "PhantomTestSupport.h"
+#include "tagmesh/test/TestSupport.h"
 
 #include "tagmesh/deformation/MeshIO.h"
 #include "tagmesh/deformation/MeshMeasures.h"

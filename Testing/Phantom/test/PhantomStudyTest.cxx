@@ -1,7 +1,7 @@
 // The phantom's written study: truths checked against an independent route (the forward
 // map, the images themselves), DICOM/NIfTI geometry, determinism, ExampleData provenance
 // and bad options.
-#include "PhantomTestSupport.h"
+#include "tagmesh/test/TestSupport.h"
 
 #include "tagmesh/deformation/MeshIO.h"
 #include "tagmesh/deformation/MeshMeasures.h"

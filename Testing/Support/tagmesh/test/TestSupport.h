@@ -1,14 +1,29 @@
 #pragma once
-// Shared helpers of the phantom tests: temporary folders and running the tagmesh command.
-#include <gtest/gtest.h>
+// Helpers shared by every TagMesh test executable: the message of a tagmesh::Error,
+// temporary folders, running the tagmesh command.
+#include "tagmesh/segmentation/Error.h"
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <string>
+#include <sys/wait.h>
 
 namespace tagmesh::test {
 
+/// The message of the tagmesh::Error that `f` throws, or "" when it throws none.
+inline std::string errorOf(const std::function<void()>& f)
+{
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+/// A fresh (removed) path under the build's test folder.
 inline std::filesystem::path tempDir(const std::string& name)
 {
   const char* base = std::getenv("TAGMESH_TEST_TMP");
@@ -23,6 +38,7 @@ struct CommandResult {
   std::string err;
 };
 
+#ifdef TAGMESH_EXE
 /// Runs `tagmesh <args>` with stdout discarded and stderr captured.
 inline CommandResult runTagmesh(const std::string& args)
 {
@@ -40,6 +56,7 @@ inline CommandResult runTagmesh(const std::string& args)
   }
   return r;
 }
+#endif
 
 inline std::filesystem::path exampleData() { return std::filesystem::path(TAGMESH_SOURCE_DIR) / "ExampleData"; }
 
