@@ -6,11 +6,12 @@
 #   TAGMESH_MODULE_VTK_COMPONENTS     VTK modules (linked PUBLIC, autoinit registered)
 #   TAGMESH_MODULE_PACKAGES           other find_package() names
 #   TAGMESH_MODULE_PUBLIC_LIBRARIES / TAGMESH_MODULE_PRIVATE_LIBRARIES
+#   TAGMESH_MODULE_TEST_LIBRARIES     extra libraries of the module's unit tests only
 # and the module's sources are <Module>/src/*.cxx, headers <Module>/include/tagmesh/<module>/,
 # unit tests <Module>/test/*.cxx (one GoogleTest executable per module).
 
 macro(_tagmesh_read_module_file module)
-  foreach(var DEPENDS ITK_COMPONENTS VTK_COMPONENTS PACKAGES PUBLIC_LIBRARIES PRIVATE_LIBRARIES)
+  foreach(var DEPENDS ITK_COMPONENTS VTK_COMPONENTS PACKAGES PUBLIC_LIBRARIES PRIVATE_LIBRARIES TEST_LIBRARIES)
     set(TAGMESH_MODULE_${var} "")
   endforeach()
   include(${PROJECT_SOURCE_DIR}/${module}/module.cmake)
@@ -29,7 +30,7 @@ function(tagmesh_collect_requirements)
   endforeach()
   # The phantom and the apps need these as well.
   list(APPEND itk ITKCommon)
-  list(APPEND vtk CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersModeling ImagingCore IOXML)
+  list(APPEND vtk CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersModeling FiltersVerdict ImagingCore IOXML)
   list(APPEND pkgs CLI11)
   foreach(l itk vtk pkgs)
     list(REMOVE_DUPLICATES ${l})
@@ -46,6 +47,25 @@ macro(tagmesh_find_dependencies)
   foreach(pkg IN LISTS TAGMESH_PACKAGES)
     find_package(${pkg} REQUIRED)
   endforeach()
+  # SuiteSparse CHOLMOD (no CMake package in Debian 12): the sparse Cholesky of the
+  # Laplacian systems; Eigen's SimplicialLDLT is the fallback.
+  option(TAGMESH_USE_CHOLMOD "Use SuiteSparse CHOLMOD for sparse Cholesky" ON)
+  set(TAGMESH_CHOLMOD_TARGET "")
+  if(TAGMESH_USE_CHOLMOD)
+    find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+    find_library(CHOLMOD_LIBRARY cholmod)
+    if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+      add_library(tagmesh_cholmod INTERFACE)
+      target_include_directories(tagmesh_cholmod INTERFACE ${CHOLMOD_INCLUDE_DIR})
+      target_link_libraries(tagmesh_cholmod INTERFACE ${CHOLMOD_LIBRARY})
+      target_compile_definitions(tagmesh_cholmod INTERFACE TAGMESH_HAVE_CHOLMOD)
+      install(TARGETS tagmesh_cholmod EXPORT TagMeshTargets)
+      set(TAGMESH_CHOLMOD_TARGET tagmesh_cholmod)
+      message(STATUS "TagMesh: sparse Cholesky by CHOLMOD (${CHOLMOD_LIBRARY})")
+    else()
+      message(STATUS "TagMesh: CHOLMOD not found, sparse Cholesky by Eigen SimplicialLDLT")
+    endif()
+  endif()
 endmacro()
 
 function(tagmesh_module module)
@@ -94,7 +114,7 @@ function(tagmesh_module module)
   file(GLOB tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${module}/test/*.cxx)
   if(TAGMESH_BUILD_TESTING AND tests)
     tagmesh_add_gtest(${target}Tests ${tests})
-    target_link_libraries(${target}Tests PRIVATE ${target})
+    target_link_libraries(${target}Tests PRIVATE ${target} ${TAGMESH_MODULE_TEST_LIBRARIES})
   endif()
 endfunction()
 

@@ -1,0 +1,27 @@
+#pragma once
+// Discrete Laplacians of a triangle mesh (n = #V). Sign convention: (L V)_i = v_i - (weighted
+// mean of the neighbours), i.e. L = I - D^-1 W, so L V points from the neighbours' centroid to
+// the vertex (outwards on a convex surface).
+#include "tagmesh/deformation/TriangleMesh.h"
+
+#include <Eigen/Sparse>
+
+#include <vector>
+
+namespace tagmesh {
+
+/// One-ring neighbours of every vertex (sorted). Throws Error on an isolated vertex.
+std::vector<std::vector<int>> vertexNeighbors(const Eigen::MatrixX3i& F, Eigen::Index vertexCount);
+
+/// Uniform (umbrella) Laplacian I - D^-1 N.
+Eigen::SparseMatrix<double> uniformLaplacian(const Eigen::MatrixX3i& F, Eigen::Index vertexCount);
+
+/// Row-normalised cotangent Laplacian I - D^-1 W, w_ij = (cot a_ij + cot b_ij) / 2 (clamped
+/// at 1e-6 so that obtuse configurations keep a positive weight). Its rows applied to V give
+/// mean-curvature normals scaled by the neighbourhood size (Nealen et al. 2006).
+Eigen::SparseMatrix<double> cotangentLaplacian(const TriangleMesh& mesh);
+
+/// Unit vertex normals: area-weighted sums of the incident triangles' normals.
+Eigen::MatrixX3d vertexNormals(const TriangleMesh& mesh);
+
+} // namespace tagmesh
