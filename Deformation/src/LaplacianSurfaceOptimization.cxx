@@ -1,9 +1,15 @@
 #include "tagmesh/deformation/LaplacianSurfaceOptimization.h"
 
 #include "tagmesh/deformation/Laplacian.h"
+#include "tagmesh/deformation/SurfaceDistance.h"
 #include "tagmesh/segmentation/Error.h"
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 
 namespace tagmesh {
 
@@ -58,12 +64,61 @@ Eigen::MatrixX3d LsoSolver::solve(const Eigen::MatrixX3d& anchorTargets, const E
   return chol_.solve(rhs);
 }
 
-TriangleMesh laplacianSurfaceOptimization(const TriangleMesh& mesh, const std::vector<SurfacePoint>& anchors,
-                                          const Eigen::MatrixX3d& anchorTargets, double weight, LsoTarget target)
+std::vector<int> featureVertices(const TriangleMesh& m, double degrees)
 {
-  const LsoSolver solver(mesh, anchors, weight);
+  std::map<std::pair<int, int>, std::vector<int>> edges;
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = m.F(f, k), b = m.F(f, (k + 1) % 3);
+      edges[std::minmax(a, b)].push_back(static_cast<int>(f));
+    }
+  auto normal = [&m](int f) {
+    const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), c = m.V.row(m.F(f, 2));
+    return Eigen::Vector3d((b - a).cross(c - a).normalized());
+  };
+  const double cosLimit = std::cos(degrees * M_PI / 180.0);
+  std::set<int> out;
+  for (const auto& [e, faces] : edges)
+    if (faces.size() != 2 || normal(faces[0]).dot(normal(faces[1])) < cosLimit) {
+      out.insert(e.first);
+      out.insert(e.second);
+    }
+  return {out.begin(), out.end()};
+}
+
+TriangleMesh laplacianSurfaceOptimization(const TriangleMesh& mesh, const std::vector<SurfacePoint>& anchors,
+                                          const Eigen::MatrixX3d& anchorTargets, const LsoOptions& o)
+{
+  if (anchorTargets.rows() != static_cast<Eigen::Index>(anchors.size()))
+    throw Error("LSO: " + std::to_string(anchors.size()) + " anchors but " + std::to_string(anchorTargets.rows()) +
+                " anchor targets");
+  // Crease vertices join the anchors, held where they are.
+  std::vector<SurfacePoint> all = anchors;
+  const std::vector<int> creases = o.featureAngle > 0 ? featureVertices(mesh, o.featureAngle) : std::vector<int>{};
+  Eigen::MatrixX3d targets(anchors.size() + creases.size(), 3);
+  targets.topRows(anchors.size()) = anchorTargets;
+  for (std::size_t k = 0; k < creases.size(); ++k) {
+    all.push_back(SurfacePoint::atVertex(creases[k]));
+    targets.row(anchors.size() + k) = mesh.V.row(creases[k]);
+  }
+  const LsoSolver solver(mesh, all, o.weight);
   TriangleMesh out = mesh;
-  out.V = solver.solve(anchorTargets, lsoTargetDelta(mesh, target));
+  out.V = solver.solve(targets, lsoTargetDelta(mesh, o.target));
+  if (o.projectToInput) {
+    // Free vertices only: those of anchor triangles stay with their constraints.
+    std::vector<char> held(mesh.V.rows(), 0);
+    for (const SurfacePoint& p : all) {
+      if (p.triangle < 0)
+        held[p.vertex] = 1;
+      else
+        for (int k = 0; k < 3; ++k)
+          held[mesh.F(p.triangle, k)] = 1;
+    }
+    const Eigen::MatrixX3d projected = closestPointsOnSurface(out.V, mesh);
+    for (Eigen::Index i = 0; i < out.V.rows(); ++i)
+      if (!held[i])
+        out.V.row(i) = projected.row(i);
+  }
   return out;
 }
 

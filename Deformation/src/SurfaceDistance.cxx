@@ -6,26 +6,67 @@
 #include <vtkGenericCell.h>
 #include <vtkNew.h>
 
+#include <Eigen/Dense>
+
+#include <algorithm>
 #include <cmath>
+
 
 namespace tagmesh {
 
-Eigen::VectorXd vertexToSurfaceDistances(const TriangleMesh& from, const TriangleMesh& to)
+namespace {
+
+/// Closest point and its triangle for every row of P.
+void closest(const Eigen::MatrixX3d& P, const TriangleMesh& surface, Eigen::MatrixX3d& Q, std::vector<vtkIdType>& cells)
 {
-  auto poly = toPolyData(to);
+  auto poly = toPolyData(surface);
   vtkNew<vtkCellLocator> locator;
   locator->SetDataSet(poly);
   locator->BuildLocator();
   vtkNew<vtkGenericCell> cell;
-  Eigen::VectorXd d(from.V.rows());
-  for (Eigen::Index i = 0; i < from.V.rows(); ++i) {
-    double p[3] = {from.V(i, 0), from.V(i, 1), from.V(i, 2)}, q[3], d2;
-    vtkIdType cellId;
+  Q.resize(P.rows(), 3);
+  cells.resize(P.rows());
+  for (Eigen::Index i = 0; i < P.rows(); ++i) {
+    double p[3] = {P(i, 0), P(i, 1), P(i, 2)}, q[3], d2;
     int subId;
-    locator->FindClosestPoint(p, q, cell, cellId, subId, d2);
-    d[i] = std::sqrt(d2);
+    locator->FindClosestPoint(p, q, cell, cells[i], subId, d2);
+    Q.row(i) << q[0], q[1], q[2];
   }
-  return d;
+}
+
+} // namespace
+
+Eigen::MatrixX3d closestPointsOnSurface(const Eigen::MatrixX3d& P, const TriangleMesh& surface)
+{
+  Eigen::MatrixX3d Q;
+  std::vector<vtkIdType> cells;
+  closest(P, surface, Q, cells);
+  return Q;
+}
+
+std::vector<SurfacePoint> embedOnSurface(const Eigen::MatrixX3d& P, const TriangleMesh& surface)
+{
+  Eigen::MatrixX3d Q;
+  std::vector<vtkIdType> cells;
+  closest(P, surface, Q, cells);
+  std::vector<SurfacePoint> out;
+  for (Eigen::Index i = 0; i < P.rows(); ++i) {
+    const int f = static_cast<int>(cells[i]);
+    const Eigen::Vector3d a = surface.V.row(surface.F(f, 0)), b = surface.V.row(surface.F(f, 1)),
+                          c = surface.V.row(surface.F(f, 2)), q = Q.row(i);
+    // Barycentric coordinates of q in (a, b, c) by least squares on the two edge vectors.
+    Eigen::Matrix<double, 3, 2> E;
+    E << b - a, c - a;
+    const Eigen::Vector2d uv = (E.transpose() * E).ldlt().solve(E.transpose() * (q - a));
+    const double u = std::clamp(uv[0], 0.0, 1.0), v = std::clamp(uv[1], 0.0, 1.0 - u);
+    out.push_back(SurfacePoint::inTriangle(f, u, v));
+  }
+  return out;
+}
+
+Eigen::VectorXd vertexToSurfaceDistances(const TriangleMesh& from, const TriangleMesh& to)
+{
+  return (closestPointsOnSurface(from.V, to) - from.V).rowwise().norm();
 }
 
 SurfaceDistanceStats surfaceDistance(const TriangleMesh& from, const TriangleMesh& to)

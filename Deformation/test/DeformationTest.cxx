@@ -122,7 +122,11 @@ TEST(LSO, EveryVertexAnchoredReturnsTheInput)
   for (int i = 0; i < m.V.rows(); ++i)
     all.push_back(SurfacePoint::atVertex(i));
   for (LsoTarget target : {LsoTarget::Zero, LsoTarget::CotangentNormals, LsoTarget::NormalProjected}) {
-    const TriangleMesh out = laplacianSurfaceOptimization(m, all, m.V, 1e4, target);
+    LsoOptions o;
+    o.target = target;
+    o.weight = 1e4;
+    o.projectToInput = false;
+    const TriangleMesh out = laplacianSurfaceOptimization(m, all, m.V, o);
     EXPECT_LT((out.V - m.V).cwiseAbs().maxCoeff(), 1e-6);
   }
 }
@@ -141,8 +145,9 @@ TEST(LSO, RaisesTriangleQualityOfAJitteredSphereAndKeepsTheAnchors)
   const double before = radiusRatios(m).mean();
   const auto anchors = strideVertices(static_cast<int>(m.V.rows()), 16);
   const Eigen::MatrixX3d targets = surfacePointPositions(anchors, m);
-  const double w = 1.0;
-  const TriangleMesh out = laplacianSurfaceOptimization(m, anchors, targets, w);
+  LsoOptions o;
+  o.projectToInput = false; // measure the Laplacian system itself
+  const TriangleMesh out = laplacianSurfaceOptimization(m, anchors, targets, o);
   const double after = radiusRatios(out).mean();
   EXPECT_GT(after, before + 0.05) << before << " -> " << after;
   // Anchors are soft: they stay within a small fraction of the edge length (about 2.9 mm).
@@ -151,7 +156,8 @@ TEST(LSO, RaisesTriangleQualityOfAJitteredSphereAndKeepsTheAnchors)
   // where membrane smoothing (delta = 0) shrinks the surface between the anchors.
   const Eigen::VectorXd r = out.V.rowwise().norm();
   EXPECT_LT((r.array() - 30.0).abs().maxCoeff(), 0.75);
-  const TriangleMesh shrunk = laplacianSurfaceOptimization(m, anchors, targets, w, LsoTarget::Zero);
+  o.target = LsoTarget::Zero;
+  const TriangleMesh shrunk = laplacianSurfaceOptimization(m, anchors, targets, o);
   const double keptDev = (r.array() - 30.0).abs().mean();
   const double shrink = (30.0 - shrunk.V.rowwise().norm().array()).mean();
   EXPECT_GT(shrink, 1.5 * keptDev) << "cotangent target should keep the sphere better than delta = 0";

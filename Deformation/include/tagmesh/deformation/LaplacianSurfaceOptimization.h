@@ -18,8 +18,8 @@ namespace tagmesh {
 
 enum class LsoTarget {
   Zero,            ///< delta = 0
-  CotangentNormals, ///< delta = cotangent Laplacian of the input geometry
-  NormalProjected   ///< delta = normal part of the uniform Laplacian of the input (default)
+  CotangentNormals, ///< delta = cotangent Laplacian of the input geometry (default)
+  NormalProjected   ///< delta = normal part of the uniform Laplacian of the input
 };
 
 const char* toString(LsoTarget target);
@@ -41,9 +41,22 @@ private:
   SparseCholesky chol_;
 };
 
+/// Options of one LSO pass.
+struct LsoOptions {
+  LsoTarget target = LsoTarget::CotangentNormals; ///< chosen by measurement: docs/deformation.md
+  double weight = 1.0;          ///< anchor weight
+  double featureAngle = 35.0;   ///< vertices on edges whose dihedral angle exceeds this (degrees)
+                                ///< are anchored where they are, so creases (the base rim) stay;
+                                ///< 0 turns it off
+  bool projectToInput = true;   ///< move the free vertices back onto the input surface afterwards
+                                ///< (tangential relaxation: quality changes, shape does not)
+};
+
+/// Vertices on edges with a dihedral angle above `degrees`.
+std::vector<int> featureVertices(const TriangleMesh& mesh, double degrees);
+
 /// One LSO pass: anchors held (softly) at `anchorTargets`, delta from the input geometry.
 TriangleMesh laplacianSurfaceOptimization(const TriangleMesh& mesh, const std::vector<SurfacePoint>& anchors,
-                                          const Eigen::MatrixX3d& anchorTargets, double weight,
-                                          LsoTarget target = LsoTarget::NormalProjected);
+                                          const Eigen::MatrixX3d& anchorTargets, const LsoOptions& options = {});
 
 } // namespace tagmesh

@@ -13,14 +13,21 @@ namespace tagmesh {
 
 struct SurfaceFitOptions {
   int pass1Stride = 70;          ///< pass-1 anchors: every 70th vertex (40 on the 2833-vertex model)
-  double pass1Weight = 1.0;
-  LsoTarget lsoTarget = LsoTarget::NormalProjected;
+  LsoOptions pass1;              ///< target, weight, crease angle, projection
   LsdOptions lsd;                ///< weight, outer iterations
-  double pass2Weight = 100.0;    ///< image landmarks as anchors: high, so they stay put
+  LsoOptions pass2 = pass2Defaults(); ///< image landmarks as anchors, weight high so they stay put
+
+  static LsoOptions pass2Defaults()
+  {
+    LsoOptions o;
+    o.weight = 100.0;
+    return o;
+  }
 };
 
 struct SurfaceFit {
   TriangleMesh pass1;   ///< model after LSO pass 1 (model space)
+  std::vector<SurfacePoint> landmarks; ///< the model landmarks embedded in the pass-1 mesh
   Similarity global;    ///< model -> image
   TriangleMesh aligned; ///< pass 1 under the global similarity
   TriangleMesh lsd;     ///< after LSD
