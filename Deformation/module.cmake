@@ -1,7 +1,7 @@
 # Mesh IO and measures, global/LSO/LSD deformation, TPS, quality, volumetric methods.
 set(TAGMESH_MODULE_DEPENDS Segmentation)
 set(TAGMESH_MODULE_ITK_COMPONENTS "")
-set(TAGMESH_MODULE_VTK_COMPONENTS CommonCore CommonDataModel IOXML IOLegacy IOGeometry IOPLY FiltersCore CommonTransforms)
+set(TAGMESH_MODULE_VTK_COMPONENTS CommonCore CommonDataModel IOXML IOLegacy IOGeometry IOPLY FiltersCore CommonTransforms CommonExecutionModel)
 set(TAGMESH_MODULE_PACKAGES Eigen3)
 set(TAGMESH_MODULE_PUBLIC_LIBRARIES Eigen3::Eigen)
 set(TAGMESH_MODULE_PRIVATE_LIBRARIES ${TAGMESH_CHOLMOD_TARGET})

@@ -1,0 +1,54 @@
+#include "tagmesh/segmentation/LandmarkTable.h"
+
+#include "tagmesh/segmentation/CsvTable.h"
+#include "tagmesh/segmentation/Error.h"
+
+#include <set>
+
+namespace tagmesh {
+
+std::vector<LandmarkPair> readLandmarks(const std::filesystem::path& path)
+{
+  const CsvTable t = CsvTable::read(path);
+  const std::size_t cid = t.column("id"), cmx = t.column("model_x"), cmy = t.column("model_y"),
+                    cmz = t.column("model_z"), cix = t.column("image_x"), ciy = t.column("image_y"),
+                    ciz = t.column("image_z");
+  const bool hasLabel = t.hasColumn("label"), hasSlice = t.hasColumn("slice");
+  const bool bary = t.hasColumn("triangle") && t.hasColumn("bary_u") && t.hasColumn("bary_v");
+  std::vector<LandmarkPair> out;
+  std::set<long> ids;
+  for (std::size_t r = 0; r < t.rowCount(); ++r) {
+    LandmarkPair p;
+    p.id = t.integer(r, cid);
+    if (!ids.insert(p.id).second)
+      throw Error(path.string() + ": row " + std::to_string(r + 1) + ": duplicate landmark id " + std::to_string(p.id));
+    if (hasLabel)
+      p.label = t.text(r, t.column("label"));
+    if (hasSlice)
+      p.slice = t.text(r, t.column("slice"));
+    p.model = {t.number(r, cmx), t.number(r, cmy), t.number(r, cmz)};
+    p.image = {t.number(r, cix), t.number(r, ciy), t.number(r, ciz)};
+    if (bary) {
+      p.triangle = static_cast<int>(t.integer(r, t.column("triangle")));
+      p.u = t.number(r, t.column("bary_u"));
+      p.v = t.number(r, t.column("bary_v"));
+    }
+    out.push_back(p);
+  }
+  if (out.empty())
+    throw Error(path.string() + ": no landmark pairs");
+  return out;
+}
+
+void writeLandmarks(const std::vector<LandmarkPair>& pairs, const std::filesystem::path& path)
+{
+  CsvTable t({"id", "label", "slice", "model_x", "model_y", "model_z", "image_x", "image_y", "image_z", "triangle",
+              "bary_u", "bary_v"});
+  for (const auto& p : pairs)
+    t.addRow({std::to_string(p.id), p.label, p.slice, formatNumber(p.model[0]), formatNumber(p.model[1]),
+              formatNumber(p.model[2]), formatNumber(p.image[0]), formatNumber(p.image[1]), formatNumber(p.image[2]),
+              std::to_string(p.triangle), formatNumber(p.u, 9), formatNumber(p.v, 9)});
+  t.write(path);
+}
+
+} // namespace tagmesh
