@@ -12,5 +12,7 @@ struct GlobalOptions {
 void addPhantomCommand(CLI::App& app, const GlobalOptions& global);
 void addGenericModelCommand(CLI::App& app, const GlobalOptions& global);
 void addDemoCommand(CLI::App& app, const GlobalOptions& global);
+void addDeformCommand(CLI::App& app, const GlobalOptions& global);
+void addQualityCommand(CLI::App& app, const GlobalOptions& global);
 
 } // namespace tagmesh::app

@@ -1,5 +1,7 @@
 #include "tagmesh/deformation/Laplacian.h"
 
+#include "tagmesh/deformation/MeshConnectivity.h"
+
 #include "tagmesh/segmentation/Error.h"
 
 #include <Eigen/Geometry>
@@ -10,36 +12,48 @@ namespace tagmesh {
 
 std::vector<std::vector<int>> vertexNeighbors(const Eigen::MatrixX3i& F, Eigen::Index n)
 {
+  const auto c = MeshConnectivity::build(F, n);
   std::vector<std::vector<int>> nb(n);
-  for (Eigen::Index f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int a = F(f, k), b = F(f, (k + 1) % 3);
-      nb[a].push_back(b);
-      nb[b].push_back(a);
-    }
-  for (Eigen::Index i = 0; i < n; ++i) {
-    auto& v = nb[i];
-    std::sort(v.begin(), v.end());
-    v.erase(std::unique(v.begin(), v.end()), v.end());
-    if (v.empty())
-      throw Error("mesh vertex " + std::to_string(i) + " belongs to no triangle (remove unused vertices first)");
-  }
+  for (Eigen::Index i = 0; i < n; ++i)
+    nb[i].assign(c->ring.begin() + c->ringStart[i], c->ring.begin() + c->ringStart[i + 1]);
   return nb;
 }
 
 Eigen::SparseMatrix<double> uniformLaplacian(const Eigen::MatrixX3i& F, Eigen::Index n)
 {
-  const auto nb = vertexNeighbors(F, n);
-  std::vector<Eigen::Triplet<double>> t;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    t.emplace_back(i, i, 1.0);
-    const double w = 1.0 / nb[i].size();
-    for (int j : nb[i])
-      t.emplace_back(i, j, -w);
+  return MeshConnectivity::build(F, n)->L;
+}
+
+Eigen::MatrixX3d cotangentDelta(const TriangleMesh& m, const MeshConnectivity& c)
+{
+  // Per edge: w = (cot a + cot b) / 2 over its two triangles, clamped positive as in
+  // cotangentLaplacian(); then delta_i = v_i - sum_j w_ij v_j / sum_j w_ij.
+  const Eigen::Index n = m.V.rows();
+  Eigen::MatrixX3d acc = Eigen::MatrixX3d::Zero(n, 3);
+  Eigen::VectorXd wsum = Eigen::VectorXd::Zero(n);
+  auto cotOpposite = [&m](int f, int a, int b) {
+    int o = m.F(f, 0);
+    if (o == a || o == b)
+      o = m.F(f, 1);
+    if (o == a || o == b)
+      o = m.F(f, 2);
+    const Eigen::Vector3d ea = m.V.row(a) - m.V.row(o), eb = m.V.row(b) - m.V.row(o);
+    const double s = ea.cross(eb).norm();
+    return s > 0 ? ea.dot(eb) / s : 0.0;
+  };
+  for (std::size_t e = 0; e < c.edges.size(); ++e) {
+    const int a = c.edges[e][0], b = c.edges[e][1];
+    double w = 0;
+    for (int k = 0; k < 2; ++k)
+      if (c.edgeFaces[e][k] >= 0)
+        w += 0.5 * cotOpposite(c.edgeFaces[e][k], a, b);
+    w = std::max(w, 1e-6);
+    acc.row(a) += w * m.V.row(b);
+    acc.row(b) += w * m.V.row(a);
+    wsum[a] += w;
+    wsum[b] += w;
   }
-  Eigen::SparseMatrix<double> L(n, n);
-  L.setFromTriplets(t.begin(), t.end());
-  return L;
+  return m.V - (acc.array().colwise() / wsum.array()).matrix();
 }
 
 Eigen::SparseMatrix<double> cotangentLaplacian(const TriangleMesh& m)

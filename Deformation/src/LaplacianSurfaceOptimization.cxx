@@ -8,8 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <set>
 
 namespace tagmesh {
 
@@ -23,67 +21,105 @@ const char* toString(LsoTarget target)
   return "?";
 }
 
-Eigen::MatrixX3d lsoTargetDelta(const TriangleMesh& mesh, LsoTarget target)
+Eigen::MatrixX3d lsoTargetDelta(const TriangleMesh& mesh, const MeshConnectivity& c, LsoTarget target)
 {
   switch (target) {
   case LsoTarget::Zero: return Eigen::MatrixX3d::Zero(mesh.V.rows(), 3);
-  case LsoTarget::CotangentNormals: return cotangentLaplacian(mesh) * mesh.V;
+  case LsoTarget::CotangentNormals: return cotangentDelta(mesh, c);
   case LsoTarget::NormalProjected: break;
   }
-  const Eigen::MatrixX3d d = uniformLaplacian(mesh.F, mesh.V.rows()) * mesh.V;
+  const Eigen::MatrixX3d d = c.L * mesh.V;
   const Eigen::MatrixX3d n = vertexNormals(mesh);
   return n.array().colwise() * (d.array() * n.array()).rowwise().sum();
 }
 
-LsoSolver::LsoSolver(const TriangleMesh& mesh, const std::vector<SurfacePoint>& anchors, double weight)
+namespace {
+
+Eigen::Vector3d faceNormal(const TriangleMesh& m, int f)
 {
-  if (!(std::isfinite(weight) && weight > 0))
-    throw Error("LSO: anchor weight must be positive, found " + std::to_string(weight));
-  if (anchors.empty())
-    throw Error("LSO: at least one anchor is needed (the system is singular without)");
-  const Eigen::SparseMatrix<double> L = uniformLaplacian(mesh.F, mesh.V.rows());
-  const Eigen::SparseMatrix<double> C = surfacePointMatrix(anchors, mesh);
-  Lt_ = L.transpose();
-  Ct_ = C.transpose();
-  w2_ = weight * weight;
-  const Eigen::SparseMatrix<double> A = Lt_ * L + w2_ * (Ct_ * C);
-  chol_.factor(A, "LSO");
+  const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), c = m.V.row(m.F(f, 2));
+  return (b - a).cross(c - a).normalized();
 }
 
-Eigen::MatrixX3d LsoSolver::solve(const Eigen::MatrixX3d& anchorTargets, const Eigen::MatrixX3d& delta) const
+/// Crease edges (by index into c.edges).
+std::vector<char> creaseEdges(const TriangleMesh& m, const MeshConnectivity& c, double degrees)
 {
-  if (anchorTargets.rows() != Ct_.cols())
-    throw Error("LSO: " + std::to_string(Ct_.cols()) + " anchors but " + std::to_string(anchorTargets.rows()) +
-                " anchor targets");
-  if (delta.rows() != Lt_.rows())
-    throw Error("LSO: delta has " + std::to_string(delta.rows()) + " rows, mesh has " + std::to_string(Lt_.rows()) +
-                " vertices");
-  if (!anchorTargets.allFinite())
-    throw Error("LSO: anchor targets contain NaN or infinite coordinates");
-  const Eigen::MatrixXd rhs = Lt_ * delta + w2_ * (Ct_ * anchorTargets);
-  return chol_.solve(rhs);
-}
-
-std::vector<int> featureVertices(const TriangleMesh& m, double degrees)
-{
-  std::map<std::pair<int, int>, std::vector<int>> edges;
-  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int a = m.F(f, k), b = m.F(f, (k + 1) % 3);
-      edges[std::minmax(a, b)].push_back(static_cast<int>(f));
-    }
-  auto normal = [&m](int f) {
-    const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), c = m.V.row(m.F(f, 2));
-    return Eigen::Vector3d((b - a).cross(c - a).normalized());
-  };
+  std::vector<char> out(c.edges.size(), 0);
+  if (degrees <= 0)
+    return out;
   const double cosLimit = std::cos(degrees * M_PI / 180.0);
-  std::set<int> out;
-  for (const auto& [e, faces] : edges)
-    if (faces.size() != 2 || normal(faces[0]).dot(normal(faces[1])) < cosLimit) {
-      out.insert(e.first);
-      out.insert(e.second);
+  for (std::size_t e = 0; e < c.edges.size(); ++e)
+    out[e] = c.edgeFaces[e][1] < 0 || faceNormal(m, c.edgeFaces[e][0]).dot(faceNormal(m, c.edgeFaces[e][1])) < cosLimit;
+  return out;
+}
+
+/// Moves the free vertices of `out` back onto `input`: crease vertices to where they were,
+/// the others onto the nearest triangle around them (two rings of the input, enough for the
+/// short moves of a relaxation).
+void projectBack(TriangleMesh& out, const TriangleMesh& input, const MeshConnectivity& c,
+                 const std::vector<char>& crease, const std::vector<char>& held, bool surface)
+{
+  std::vector<char> creaseVertex(c.vertexCount, 0);
+  for (std::size_t e = 0; e < c.edges.size(); ++e)
+    if (crease[e])
+      creaseVertex[c.edges[e][0]] = creaseVertex[c.edges[e][1]] = 1;
+  std::vector<int> candidates;
+  for (Eigen::Index i = 0; i < c.vertexCount; ++i) {
+    if (held[i] || (!creaseVertex[i] && !surface))
+      continue;
+    const Eigen::Vector3d p = out.V.row(i);
+    Eigen::Vector3d best = p;
+    double bestD = 1e300;
+    candidates.assign(1, static_cast<int>(i));
+    for (int k = c.ringStart[i]; k < c.ringStart[i + 1]; ++k)
+      candidates.push_back(c.ring[k]);
+    if (creaseVertex[i]) {
+      // Crease vertices go back where they were: sliding along a crease cuts its corners.
+      best = input.V.row(i).transpose();
+    } else {
+      for (int v : candidates)
+        for (int k = c.faceStart[v]; k < c.faceStart[v + 1]; ++k) {
+          const int f = c.vertexFaces[k];
+          const Eigen::Vector3d q = closestPointOnTriangle(p, input.V.row(input.F(f, 0)), input.V.row(input.F(f, 1)),
+                                                           input.V.row(input.F(f, 2)));
+          const double d = (q - p).squaredNorm();
+          if (d < bestD) {
+            bestD = d;
+            best = q;
+          }
+        }
     }
-  return {out.begin(), out.end()};
+    out.V.row(i) = best.transpose();
+  }
+}
+
+std::vector<char> heldVertices(const TriangleMesh& m, const std::vector<SurfacePoint>& points)
+{
+  std::vector<char> held(m.V.rows(), 0);
+  for (const SurfacePoint& p : points) {
+    if (p.triangle < 0)
+      held[p.vertex] = 1;
+    else
+      for (int k = 0; k < 3; ++k)
+        held[m.F(p.triangle, k)] = 1;
+  }
+  return held;
+}
+
+} // namespace
+
+std::vector<int> featureVertices(const TriangleMesh& m, const MeshConnectivity& c, double degrees)
+{
+  const std::vector<char> crease = creaseEdges(m, c, degrees);
+  std::vector<char> mark(c.vertexCount, 0);
+  for (std::size_t e = 0; e < c.edges.size(); ++e)
+    if (crease[e])
+      mark[c.edges[e][0]] = mark[c.edges[e][1]] = 1;
+  std::vector<int> out;
+  for (Eigen::Index i = 0; i < c.vertexCount; ++i)
+    if (mark[i])
+      out.push_back(static_cast<int>(i));
+  return out;
 }
 
 TriangleMesh laplacianSurfaceOptimization(const TriangleMesh& mesh, const std::vector<SurfacePoint>& anchors,
@@ -92,33 +128,35 @@ TriangleMesh laplacianSurfaceOptimization(const TriangleMesh& mesh, const std::v
   if (anchorTargets.rows() != static_cast<Eigen::Index>(anchors.size()))
     throw Error("LSO: " + std::to_string(anchors.size()) + " anchors but " + std::to_string(anchorTargets.rows()) +
                 " anchor targets");
-  // Crease vertices join the anchors, held where they are.
+  const auto c = MeshConnectivity::build(mesh.F, mesh.V.rows());
   std::vector<SurfacePoint> all = anchors;
-  const std::vector<int> creases = o.featureAngle > 0 ? featureVertices(mesh, o.featureAngle) : std::vector<int>{};
-  Eigen::MatrixX3d targets(anchors.size() + creases.size(), 3);
-  targets.topRows(anchors.size()) = anchorTargets;
-  for (std::size_t k = 0; k < creases.size(); ++k) {
-    all.push_back(SurfacePoint::atVertex(creases[k]));
-    targets.row(anchors.size() + k) = mesh.V.row(creases[k]);
-  }
-  const LsoSolver solver(mesh, all, o.weight);
-  TriangleMesh out = mesh;
-  out.V = solver.solve(targets, lsoTargetDelta(mesh, o.target));
-  if (o.projectToInput) {
-    // Free vertices only: those of anchor triangles stay with their constraints.
-    std::vector<char> held(mesh.V.rows(), 0);
-    for (const SurfacePoint& p : all) {
-      if (p.triangle < 0)
-        held[p.vertex] = 1;
-      else
-        for (int k = 0; k < 3; ++k)
-          held[mesh.F(p.triangle, k)] = 1;
+  Eigen::MatrixX3d targets = anchorTargets;
+  if (o.anchorFeatures) {
+    // Crease vertices join the anchors, held where they are.
+    const std::vector<int> creases = featureVertices(mesh, *c, o.featureAngle);
+    targets.conservativeResize(anchors.size() + creases.size(), 3);
+    for (std::size_t k = 0; k < creases.size(); ++k) {
+      all.push_back(SurfacePoint::atVertex(creases[k]));
+      targets.row(anchors.size() + k) = mesh.V.row(creases[k]);
     }
-    const Eigen::MatrixX3d projected = closestPointsOnSurface(out.V, mesh);
-    for (Eigen::Index i = 0; i < out.V.rows(); ++i)
-      if (!held[i])
-        out.V.row(i) = projected.row(i);
   }
+  const ConstrainedLaplacian system(c, mesh, all, o.weight, "LSO");
+  TriangleMesh out = mesh;
+  out.V = system.solve(lsoTargetDelta(mesh, *c, o.target), targets);
+  const std::vector<char> crease =
+      o.anchorFeatures ? std::vector<char>(c->edges.size(), 0) : creaseEdges(mesh, *c, o.featureAngle);
+  projectBack(out, mesh, *c, crease, heldVertices(mesh, all), o.projectToInput);
+  return out;
+}
+
+TriangleMesh laplacianSurfaceOptimization(const TriangleMesh& mesh, const ConstrainedLaplacian& system,
+                                          const Eigen::MatrixX3d& anchorTargets, const LsoOptions& o)
+{
+  const MeshConnectivity& c = system.connectivity();
+  TriangleMesh out = mesh;
+  out.V = system.solve(lsoTargetDelta(mesh, c, o.target), anchorTargets);
+  projectBack(out, mesh, c, creaseEdges(mesh, c, o.featureAngle), heldVertices(mesh, system.points()),
+              o.projectToInput);
   return out;
 }
 

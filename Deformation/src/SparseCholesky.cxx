@@ -9,10 +9,13 @@
 #endif
 
 namespace tagmesh {
+namespace {
+constexpr Eigen::Index kSupernodalFrom = 100000;
+}
 
 struct SparseCholesky::Impl {
 #ifdef TAGMESH_HAVE_CHOLMOD
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
+  Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
 #else
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
 #endif
@@ -25,6 +28,11 @@ SparseCholesky& SparseCholesky::operator=(SparseCholesky&&) noexcept = default;
 
 void SparseCholesky::factor(const Eigen::SparseMatrix<double>& A, const std::string& what)
 {
+#ifdef TAGMESH_HAVE_CHOLMOD
+  // Supernodal pays off on large systems (BLAS on dense supernodes); below ~100k unknowns
+  // the simplicial factorisation is faster (measured: docs/deformation.md).
+  impl_->solver.setMode(A.rows() < kSupernodalFrom ? Eigen::CholmodSimplicialLLt : Eigen::CholmodSupernodalLLt);
+#endif
   impl_->solver.compute(A);
   if (impl_->solver.info() != Eigen::Success)
     throw Error(what + ": the linear system is singular or not positive definite (too few or degenerate "
@@ -42,7 +50,7 @@ Eigen::MatrixXd SparseCholesky::solve(const Eigen::MatrixXd& B) const
 const char* SparseCholesky::backend()
 {
 #ifdef TAGMESH_HAVE_CHOLMOD
-  return "CHOLMOD supernodal LLT";
+  return "CHOLMOD (simplicial LLT below 100k unknowns, supernodal above)";
 #else
   return "Eigen SimplicialLDLT";
 #endif

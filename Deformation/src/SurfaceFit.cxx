@@ -3,33 +3,112 @@
 #include "tagmesh/deformation/SurfaceDistance.h"
 #include "tagmesh/segmentation/Error.h"
 
-namespace tagmesh {
+#include <Eigen/Dense>
 
-TriangleMesh surfaceFitPass1(const TriangleMesh& model, const SurfaceFitOptions& o)
+#include <algorithm>
+#include <chrono>
+
+namespace tagmesh {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+/// The points `onModel` (on the model's surface, near the triangles of `original`) embedded
+/// in `moved`, a tangentially relaxed copy of the model: the closest point among the
+/// triangles two rings around the original triangle.
+std::vector<SurfacePoint> reembed(const std::vector<SurfacePoint>& original, const Eigen::MatrixX3d& onModel,
+                                  const TriangleMesh& moved, const MeshConnectivity& c)
 {
-  const auto anchors = strideVertices(static_cast<int>(model.V.rows()), o.pass1Stride);
-  return laplacianSurfaceOptimization(model, anchors, surfacePointPositions(anchors, model), o.pass1);
+  std::vector<SurfacePoint> out;
+  std::vector<int> verts;
+  for (std::size_t k = 0; k < original.size(); ++k) {
+    const SurfacePoint& p = original[k];
+    verts.clear();
+    if (p.triangle < 0)
+      verts.push_back(p.vertex);
+    else
+      for (int j = 0; j < 3; ++j)
+        verts.push_back(moved.F(p.triangle, j));
+    const std::size_t seeds = verts.size();
+    for (std::size_t s = 0; s < seeds; ++s)
+      for (int r = c.ringStart[verts[s]]; r < c.ringStart[verts[s] + 1]; ++r)
+        verts.push_back(c.ring[r]);
+    const Eigen::Vector3d q = onModel.row(k);
+    double best = 1e300;
+    SurfacePoint sp = p;
+    for (int v : verts)
+      for (int r = c.faceStart[v]; r < c.faceStart[v + 1]; ++r) {
+        const int f = c.vertexFaces[r];
+        const Eigen::Vector3d a = moved.V.row(moved.F(f, 0)), b = moved.V.row(moved.F(f, 1)),
+                              cc = moved.V.row(moved.F(f, 2));
+        const Eigen::Vector3d x = closestPointOnTriangle(q, a, b, cc);
+        const double d = (x - q).squaredNorm();
+        if (d < best) {
+          best = d;
+          Eigen::Matrix<double, 3, 2> E;
+          E << b - a, cc - a;
+          const Eigen::Vector2d uv = (E.transpose() * E).ldlt().solve(E.transpose() * (x - a));
+          const double u = std::clamp(uv[0], 0.0, 1.0);
+          sp = SurfacePoint::inTriangle(f, u, std::clamp(uv[1], 0.0, 1.0 - u));
+        }
+      }
+    out.push_back(sp);
+  }
+  return out;
 }
 
-SurfaceFit fitSurface(const TriangleMesh& model, const std::vector<SurfacePoint>& modelLandmarks,
-                      const Eigen::MatrixX3d& imageLandmarks, const SurfaceFitOptions& o, const TriangleMesh* pass1)
+} // namespace
+
+PreparedModel prepareSurfaceFit(const TriangleMesh& model, const SurfaceFitOptions& o)
+{
+  const auto t = Clock::now();
+  PreparedModel p;
+  p.model = model;
+  p.connectivity = MeshConnectivity::build(model.F, model.V.rows());
+  const auto anchors = strideVertices(static_cast<int>(model.V.rows()), o.pass1Stride);
+  p.pass1 = laplacianSurfaceOptimization(model, anchors, surfacePointPositions(anchors, model), o.pass1);
+  p.seconds = since(t);
+  return p;
+}
+
+SurfaceFit fitSurface(const PreparedModel& pm, const std::vector<SurfacePoint>& modelLandmarks,
+                      const Eigen::MatrixX3d& imageLandmarks, const SurfaceFitOptions& o)
 {
   if (static_cast<Eigen::Index>(modelLandmarks.size()) != imageLandmarks.rows())
     throw Error("surface fit: " + std::to_string(modelLandmarks.size()) + " model landmarks but " +
                 std::to_string(imageLandmarks.rows()) + " image landmarks");
   SurfaceFit fit;
-  fit.pass1 = pass1 ? *pass1 : surfaceFitPass1(model, o);
-  if (fit.pass1.V.rows() != model.V.rows() || fit.pass1.F != model.F)
-    throw Error("surface fit: the cached pass-1 mesh does not belong to this model");
+  auto t = Clock::now();
+  fit.pass1 = pm.pass1;
   // Pass 1 slid vertices along the surface: the landmarks, points of the model's surface,
-  // are embedded again in the pass-1 mesh at their closest points.
-  const Eigen::MatrixX3d onModel = surfacePointPositions(modelLandmarks, model);
-  fit.landmarks = embedOnSurface(onModel, fit.pass1);
+  // are embedded again in the pass-1 mesh.
+  const Eigen::MatrixX3d onModel = surfacePointPositions(modelLandmarks, pm.model);
+  fit.landmarks = reembed(modelLandmarks, onModel, pm.pass1, *pm.connectivity);
   fit.global = estimateSimilarity(onModel, imageLandmarks);
   fit.aligned = fit.pass1;
   fit.aligned.V = fit.global.apply(fit.pass1.V);
-  fit.lsd = laplacianSurfaceDeformation(fit.aligned, fit.landmarks, imageLandmarks, o.lsd);
-  fit.fitted = laplacianSurfaceOptimization(fit.lsd, fit.landmarks, imageLandmarks, o.pass2);
+  fit.secondsGlobal = since(t);
+  t = Clock::now();
+  const ConstrainedLaplacian system(pm.connectivity, fit.aligned, fit.landmarks, o.lsd.weight, "LSD");
+  fit.lsd = fit.aligned;
+  fit.lsd.V = laplacianSurfaceDeformation(fit.aligned, system, imageLandmarks, o.lsd);
+  fit.secondsLsd = since(t);
+  t = Clock::now();
+  if (o.pass2.weight == o.lsd.weight && !o.pass2.anchorFeatures)
+    fit.fitted = laplacianSurfaceOptimization(fit.lsd, system, imageLandmarks, o.pass2);
+  else
+    fit.fitted = laplacianSurfaceOptimization(fit.lsd, fit.landmarks, imageLandmarks, o.pass2);
+  fit.secondsPass2 = since(t);
+  return fit;
+}
+
+SurfaceFit fitSurface(const TriangleMesh& model, const std::vector<SurfacePoint>& modelLandmarks,
+                      const Eigen::MatrixX3d& imageLandmarks, const SurfaceFitOptions& o)
+{
+  const PreparedModel pm = prepareSurfaceFit(model, o);
+  SurfaceFit fit = fitSurface(pm, modelLandmarks, imageLandmarks, o);
+  fit.secondsPass1 = pm.seconds;
   return fit;
 }
 

@@ -15,7 +15,7 @@ namespace {
 bool samePass1Options(const tagmesh::LsoOptions& a, const tagmesh::LsoOptions& b)
 {
   return a.target == b.target && a.weight == b.weight && a.featureAngle == b.featureAngle &&
-         a.projectToInput == b.projectToInput;
+         a.anchorFeatures == b.anchorFeatures && a.projectToInput == b.projectToInput;
 }
 
 void writeStage(vtkInformationVector** in, vtkInformationVector* out, int port, const Eigen::MatrixX3d& V)
@@ -50,16 +50,15 @@ int vtkTagMeshSurfaceFitFilter::RequestData(vtkInformation*, vtkInformationVecto
     const Eigen::MatrixX3d image = tagmesh::toMatrix(this->ImageLandmarks, "surface fit: image landmarks");
     this->Pass1WasCached = this->HaveCache && this->CachedStride == this->Options.pass1Stride &&
                            samePass1Options(this->CachedPass1Options, this->Options.pass1) &&
-                           this->CachedModel.F == model.F && this->CachedModel.V == model.V;
+                           this->Prepared.model.F == model.F && this->Prepared.model.V == model.V;
     if (!this->Pass1WasCached) {
-      this->CachedPass1 = tagmesh::surfaceFitPass1(model, this->Options);
-      this->CachedModel = model;
+      this->Prepared = tagmesh::prepareSurfaceFit(model, this->Options);
       this->CachedStride = this->Options.pass1Stride;
       this->CachedPass1Options = this->Options.pass1;
       this->HaveCache = true;
     }
     this->UpdateProgress(0.3);
-    this->Fit = tagmesh::fitSurface(model, this->ModelLandmarks, image, this->Options, &this->CachedPass1);
+    this->Fit = tagmesh::fitSurface(this->Prepared, this->ModelLandmarks, image, this->Options);
     this->UpdateProgress(0.9);
     writeStage(in, out, 0, this->Fit.fitted.V);
     writeStage(in, out, 1, this->Fit.pass1.V);

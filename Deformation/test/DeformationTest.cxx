@@ -159,6 +159,7 @@ TEST(LSD, NoDisplacementIsTheIdentityAndBarycentricControlsLandWhereAsked)
   target.row(0) += 3.0 * rest.row(0).normalized();
   LsdOptions o;
   o.weight = 1000;
+  o.iterations = 3;
   const TriangleMesh moved = laplacianSurfaceDeformation(m, controls, target, o);
   EXPECT_LT((surfacePointPositions(controls, moved) - target).rowwise().norm().maxCoeff(), 1e-3);
 }

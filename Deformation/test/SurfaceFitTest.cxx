@@ -49,7 +49,7 @@ TEST_F(SurfaceFitOnLV, InputQualityIsTheDocumentedOne)
 
 TEST_F(SurfaceFitOnLV, LsoAloneWith40AnchorsRaisesMeanQuality)
 {
-  const TriangleMesh p1 = surfaceFitPass1(model);
+  const TriangleMesh p1 = prepareSurfaceFit(model).pass1;
   const QualityStats q = qualityStats(radiusRatios(p1));
   std::cout << "LSO pass 1 (every 70th vertex anchored): mean " << q.mean << ", min " << q.min << "\n";
   EXPECT_GE(q.mean, 0.93);

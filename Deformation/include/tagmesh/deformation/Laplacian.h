@@ -21,6 +21,11 @@ Eigen::SparseMatrix<double> uniformLaplacian(const Eigen::MatrixX3i& F, Eigen::I
 /// mean-curvature normals scaled by the neighbourhood size (Nealen et al. 2006).
 Eigen::SparseMatrix<double> cotangentLaplacian(const TriangleMesh& mesh);
 
+struct MeshConnectivity;
+
+/// L_c V of cotangentLaplacian(), computed edge by edge without building the matrix.
+Eigen::MatrixX3d cotangentDelta(const TriangleMesh& mesh, const MeshConnectivity& connectivity);
+
 /// Unit vertex normals: area-weighted sums of the incident triangles' normals.
 Eigen::MatrixX3d vertexNormals(const TriangleMesh& mesh);
 

@@ -8,6 +8,10 @@
 
 namespace tagmesh {
 
+/// Closest point to p on triangle (a, b, c).
+Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                       const Eigen::Vector3d& c);
+
 /// Closest point of `surface` to every row of P (N x 3).
 Eigen::MatrixX3d closestPointsOnSurface(const Eigen::MatrixX3d& P, const TriangleMesh& surface);
 

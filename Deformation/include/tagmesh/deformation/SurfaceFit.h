@@ -1,29 +1,42 @@
 #pragma once
 // The 4-filter framework of the method: global similarity -> LSO pass 1 -> LSD -> LSO pass 2.
-// Pass 1 depends only on the model, so it runs first, in model space, and can be cached
-// (LSO commutes with similarities): fitSurface(pass1, ...) with a cached pass-1 model.
+// LSO pass 1 depends only on the model, so it runs first, in model space (LSO commutes with
+// similarities), and is prepared once per model: prepareSurfaceFit() then fitSurface() for
+// every image.
 #include "tagmesh/deformation/LaplacianSurfaceDeformation.h"
 #include "tagmesh/deformation/LaplacianSurfaceOptimization.h"
+#include "tagmesh/deformation/MeshConnectivity.h"
 #include "tagmesh/deformation/Similarity.h"
 #include "tagmesh/deformation/SurfacePoints.h"
 
+#include <memory>
 #include <vector>
 
 namespace tagmesh {
 
 struct SurfaceFitOptions {
-  int pass1Stride = 70;          ///< pass-1 anchors: every 70th vertex (40 on the 2833-vertex model)
-  LsoOptions pass1;              ///< target, weight, crease angle, projection
-  LsdOptions lsd;                ///< weight, outer iterations
-  LsoOptions pass2 = pass2Defaults(); ///< image landmarks as anchors, weight high so they stay put
+  int pass1Stride = 70;  ///< pass-1 anchors: every 70th vertex (40 on the 2833-vertex model)
+  LsoOptions pass1;      ///< pass 1: creases anchored, vertices projected back onto the model
+  LsdOptions lsd;        ///< landmark weight, rotation iterations
+  LsoOptions pass2 = pass2Defaults(); ///< image landmarks and creases as anchors
 
   static LsoOptions pass2Defaults()
   {
     LsoOptions o;
-    o.weight = 100.0;
+    o.weight = LsdOptions{}.weight; // landmarks held as firmly as in LSD
     return o;
   }
 };
+
+/// What a fit needs of the model alone (cache it per model).
+struct PreparedModel {
+  TriangleMesh model;
+  TriangleMesh pass1; ///< after LSO pass 1 (model space)
+  std::shared_ptr<const MeshConnectivity> connectivity;
+  double seconds = 0;
+};
+
+PreparedModel prepareSurfaceFit(const TriangleMesh& model, const SurfaceFitOptions& options = {});
 
 struct SurfaceFit {
   TriangleMesh pass1;   ///< model after LSO pass 1 (model space)
@@ -32,16 +45,15 @@ struct SurfaceFit {
   TriangleMesh aligned; ///< pass 1 under the global similarity
   TriangleMesh lsd;     ///< after LSD
   TriangleMesh fitted;  ///< after LSO pass 2
+  /// Wall-clock seconds of each stage (pass1: preparation, 0 when it was prepared before).
+  double secondsPass1 = 0, secondsGlobal = 0, secondsLsd = 0, secondsPass2 = 0;
 };
 
-/// LSO pass 1 of a model (cacheable per model).
-TriangleMesh surfaceFitPass1(const TriangleMesh& model, const SurfaceFitOptions& options = {});
-
-/// The whole framework. `modelLandmarks` are points on the model (vertex or triangle +
-/// barycentric), `imageLandmarks` their targets (m x 3, same order). Pass `pass1` to reuse
-/// a cached pass-1 model (nullptr: computed here).
+/// The whole framework for one image. `modelLandmarks` are points on the model (vertex or
+/// triangle + barycentric), `imageLandmarks` their targets (m x 3, same order).
+SurfaceFit fitSurface(const PreparedModel& model, const std::vector<SurfacePoint>& modelLandmarks,
+                      const Eigen::MatrixX3d& imageLandmarks, const SurfaceFitOptions& options = {});
 SurfaceFit fitSurface(const TriangleMesh& model, const std::vector<SurfacePoint>& modelLandmarks,
-                      const Eigen::MatrixX3d& imageLandmarks, const SurfaceFitOptions& options = {},
-                      const TriangleMesh* pass1 = nullptr);
+                      const Eigen::MatrixX3d& imageLandmarks, const SurfaceFitOptions& options = {});
 
 } // namespace tagmesh

@@ -33,9 +33,9 @@ private:
   vtkTagMeshLaplacianDeformationFilter(const vtkTagMeshLaplacianDeformationFilter&) = delete;
   void operator=(const vtkTagMeshLaplacianDeformationFilter&) = delete;
 
-  double ControlWeight = 10.0;
-  int Iterations = 2;
-  bool Linearized = true;
+  double ControlWeight = tagmesh::LsdOptions{}.weight;
+  int Iterations = tagmesh::LsdOptions{}.iterations;
+  bool Linearized = tagmesh::LsdOptions{}.linearized;
   std::vector<tagmesh::SurfacePoint> Controls;
   vtkSmartPointer<vtkPoints> Targets;
 };

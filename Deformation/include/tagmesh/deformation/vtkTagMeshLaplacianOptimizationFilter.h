@@ -42,10 +42,10 @@ private:
   void operator=(const vtkTagMeshLaplacianOptimizationFilter&) = delete;
 
   int AnchorStride = 70;
-  double AnchorWeight = 1.0;
-  double FeatureAngle = 35.0;
-  bool ProjectToInput = true;
-  int Target = 1;
+  double AnchorWeight = tagmesh::LsoOptions{}.weight;
+  double FeatureAngle = tagmesh::LsoOptions{}.featureAngle;
+  bool ProjectToInput = tagmesh::LsoOptions{}.projectToInput;
+  int Target = static_cast<int>(tagmesh::LsoOptions{}.target);
   std::vector<tagmesh::SurfacePoint> Anchors;
   vtkSmartPointer<vtkPoints> AnchorTargets;
 };

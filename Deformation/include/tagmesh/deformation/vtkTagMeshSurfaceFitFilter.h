@@ -38,8 +38,8 @@ private:
   std::vector<tagmesh::SurfacePoint> ModelLandmarks;
   vtkSmartPointer<vtkPoints> ImageLandmarks;
   tagmesh::SurfaceFit Fit;
-  // Pass-1 cache: the model it was computed for, and the options' pass-1 part.
-  tagmesh::TriangleMesh CachedModel, CachedPass1;
+  // Pass-1 cache: the prepared model, and the options' pass-1 part it was made with.
+  tagmesh::PreparedModel Prepared;
   int CachedStride = 0;
   tagmesh::LsoOptions CachedPass1Options;
   bool HaveCache = false;
