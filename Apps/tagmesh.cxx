@@ -6,9 +6,14 @@
 #include "tagmesh/segmentation/Version.h"
 
 #include <iostream>
+#include <malloc.h>
 
 int main(int argc, char** argv)
 {
+  // Factorisations allocate and free megabytes per solve; keeping freed memory in the heap
+  // instead of returning it to the system avoids faulting it in again (about 2x on a fit).
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
   CLI::App app{"TagMesh: tagged cardiac MRI -> fitted left-ventricle surface and volume meshes with material markers.\n"
                "Example: tagmesh demo -o demo-output"};
   app.name("tagmesh");

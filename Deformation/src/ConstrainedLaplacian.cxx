@@ -20,7 +20,7 @@ ConstrainedLaplacian::ConstrainedLaplacian(std::shared_ptr<const MeshConnectivit
   const Eigen::SparseMatrix<double> C = surfacePointMatrix(points, mesh);
   Ct_ = C.transpose();
   w2_ = weight * weight;
-  chol_.factor(connectivity_->LtL + w2_ * (Ct_ * C), what);
+  chol_.factor(connectivity_->constrainedNormalMatrix(C, w2_), what, &connectivity_->ordering);
 }
 
 Eigen::MatrixX3d ConstrainedLaplacian::solve(const Eigen::MatrixX3d& delta, const Eigen::MatrixX3d& targets) const

@@ -36,11 +36,25 @@ Eigen::MatrixX3d rotatedDelta(const TriangleMesh& mesh, const MeshConnectivity& 
       H.noalias() += q * p.transpose();
       ss += p.squaredNorm();
     }
-    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-    D(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
-    const Eigen::Matrix3d R = svd.matrixU() * D * svd.matrixV().transpose();
-    const double s = ss > 0 ? (svd.singularValues().asDiagonal() * D).trace() / ss : 1.0;
+    Eigen::Matrix3d R;
+    double sigma = 0; // trace of Sigma D
+    // Fast path: H = R (H^T H)^(1/2) from the closed-form eigen-decomposition of H^T H when H
+    // is well conditioned and a proper rotation; the SVD otherwise (flat or flipped rings).
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(H.transpose() * H);
+    const Eigen::Vector3d lambda = es.eigenvalues();
+    if (H.determinant() > 0 && lambda[0] > 1e-6 * lambda[2]) {
+      const Eigen::Vector3d sv = lambda.cwiseSqrt();
+      R = H * es.eigenvectors() * sv.cwiseInverse().asDiagonal() * es.eigenvectors().transpose();
+      sigma = sv.sum();
+    } else {
+      const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+      D(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
+      R = svd.matrixU() * D * svd.matrixV().transpose();
+      sigma = (svd.singularValues().asDiagonal() * D).trace();
+    }
+    const double s = ss > 0 ? sigma / ss : 1.0;
     out.row(i) = (s * (R * delta.row(i).transpose())).transpose();
   }
   return out;

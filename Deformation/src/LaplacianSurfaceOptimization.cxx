@@ -53,9 +53,9 @@ std::vector<char> creaseEdges(const TriangleMesh& m, const MeshConnectivity& c, 
   return out;
 }
 
-/// Moves the free vertices of `out` back onto `input`: crease vertices to where they were,
-/// the others onto the nearest triangle around them (two rings of the input, enough for the
-/// short moves of a relaxation).
+/// Moves the free vertices of `out` back onto `input`: crease vertices and their one-rings to
+/// where they were, the others onto the nearest triangle around them (two rings of the input,
+/// enough for the short moves of a relaxation).
 void projectBack(TriangleMesh& out, const TriangleMesh& input, const MeshConnectivity& c,
                  const std::vector<char>& crease, const std::vector<char>& held, bool surface)
 {
@@ -63,9 +63,16 @@ void projectBack(TriangleMesh& out, const TriangleMesh& input, const MeshConnect
   for (std::size_t e = 0; e < c.edges.size(); ++e)
     if (crease[e])
       creaseVertex[c.edges[e][0]] = creaseVertex[c.edges[e][1]] = 1;
+  // The crease vertices and their one-rings stay as they were: sliding along a crease, or
+  // across it, cuts its corners.
+  std::vector<char> keep = creaseVertex;
+  for (Eigen::Index i = 0; i < c.vertexCount; ++i)
+    if (creaseVertex[i])
+      for (int k = c.ringStart[i]; k < c.ringStart[i + 1]; ++k)
+        keep[c.ring[k]] = 1;
   std::vector<int> candidates;
   for (Eigen::Index i = 0; i < c.vertexCount; ++i) {
-    if (held[i] || (!creaseVertex[i] && !surface))
+    if (held[i] || (!keep[i] && !surface))
       continue;
     const Eigen::Vector3d p = out.V.row(i);
     Eigen::Vector3d best = p;
@@ -73,8 +80,7 @@ void projectBack(TriangleMesh& out, const TriangleMesh& input, const MeshConnect
     candidates.assign(1, static_cast<int>(i));
     for (int k = c.ringStart[i]; k < c.ringStart[i + 1]; ++k)
       candidates.push_back(c.ring[k]);
-    if (creaseVertex[i]) {
-      // Crease vertices go back where they were: sliding along a crease cuts its corners.
+    if (keep[i]) {
       best = input.V.row(i).transpose();
     } else {
       for (int v : candidates)
@@ -125,10 +131,16 @@ std::vector<int> featureVertices(const TriangleMesh& m, const MeshConnectivity& 
 TriangleMesh laplacianSurfaceOptimization(const TriangleMesh& mesh, const std::vector<SurfacePoint>& anchors,
                                           const Eigen::MatrixX3d& anchorTargets, const LsoOptions& o)
 {
+  return laplacianSurfaceOptimization(mesh, MeshConnectivity::build(mesh.F, mesh.V.rows()), anchors, anchorTargets, o);
+}
+
+TriangleMesh laplacianSurfaceOptimization(const TriangleMesh& mesh, std::shared_ptr<const MeshConnectivity> c,
+                                          const std::vector<SurfacePoint>& anchors, const Eigen::MatrixX3d& anchorTargets,
+                                          const LsoOptions& o)
+{
   if (anchorTargets.rows() != static_cast<Eigen::Index>(anchors.size()))
     throw Error("LSO: " + std::to_string(anchors.size()) + " anchors but " + std::to_string(anchorTargets.rows()) +
                 " anchor targets");
-  const auto c = MeshConnectivity::build(mesh.F, mesh.V.rows());
   std::vector<SurfacePoint> all = anchors;
   Eigen::MatrixX3d targets = anchorTargets;
   if (o.anchorFeatures) {

@@ -2,6 +2,8 @@
 
 #include "tagmesh/segmentation/Error.h"
 
+#include <Eigen/OrderingMethods>
+
 #include <algorithm>
 
 namespace tagmesh {
@@ -77,7 +79,36 @@ std::shared_ptr<const MeshConnectivity> MeshConnectivity::build(const Eigen::Mat
   c->L.setFromTriplets(t.begin(), t.end());
   c->Lt = c->L.transpose();
   c->LtL = c->Lt * c->L;
+  c->LtL.makeCompressed();
+  Eigen::AMDOrdering<int> amd;
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse;
+  amd(c->LtL.selfadjointView<Eigen::Lower>(), inverse); // Eigen's orderings return P^-1
+  c->ordering = inverse.inverse();
   return c;
+}
+
+Eigen::SparseMatrix<double> MeshConnectivity::constrainedNormalMatrix(const Eigen::SparseMatrix<double>& C,
+                                                                      double w2) const
+{
+  Eigen::SparseMatrix<double> A = LtL;
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> Cr = C;
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  double* values = A.valuePtr();
+  for (Eigen::Index r = 0; r < Cr.rows(); ++r)
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator a(Cr, r); a; ++a)
+      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator b(Cr, r); b; ++b) {
+        // Entry (a.col(), b.col()) in column b.col(): binary search of its row index.
+        const int col = static_cast<int>(b.col()), row = static_cast<int>(a.col());
+        const int* begin = inner + outer[col];
+        const int* end = inner + outer[col + 1];
+        const int* it = std::lower_bound(begin, end, row);
+        if (it == end || *it != row)
+          throw Error("constrained Laplacian: a constraint couples vertices " + std::to_string(row) + " and " +
+                      std::to_string(col) + " that share no triangle");
+        values[it - inner] += w2 * a.value() * b.value();
+      }
+  return A;
 }
 
 } // namespace tagmesh

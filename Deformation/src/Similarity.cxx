@@ -17,8 +17,9 @@ namespace {
 
 void checkSpread(const Eigen::MatrixX3d& centred, const char* which)
 {
-  const Eigen::JacobiSVD<Eigen::MatrixX3d> svd(centred);
-  const Eigen::Vector3d s = svd.singularValues();
+  // Singular values of the centred points = square roots of the 3 x 3 scatter's eigenvalues.
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(centred.transpose() * centred, Eigen::EigenvaluesOnly);
+  const Eigen::Vector3d s = eig.eigenvalues().reverse().cwiseMax(0.0).cwiseSqrt();
   if (!(s[0] > 1e-9))
     throw Error(std::string("global similarity: all ") + which + " landmarks coincide");
   if (s[1] < 1e-6 * s[0])

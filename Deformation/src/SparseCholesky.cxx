@@ -4,9 +4,9 @@
 
 #ifdef TAGMESH_HAVE_CHOLMOD
 #include <Eigen/CholmodSupport>
-#else
-#include <Eigen/SparseCholesky>
 #endif
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseCholesky>
 
 namespace tagmesh {
 namespace {
@@ -15,10 +15,11 @@ constexpr Eigen::Index kSupernodalFrom = 100000;
 
 struct SparseCholesky::Impl {
 #ifdef TAGMESH_HAVE_CHOLMOD
-  Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
-#else
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
+  std::unique_ptr<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>> cholmod;
 #endif
+  // Simplicial LLT of P A P^T (natural ordering: P is given, or AMD computed here).
+  std::unique_ptr<Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>> eigen;
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P;
 };
 
 SparseCholesky::SparseCholesky() : impl_(std::make_unique<Impl>()) {}
@@ -26,22 +27,50 @@ SparseCholesky::~SparseCholesky() = default;
 SparseCholesky::SparseCholesky(SparseCholesky&&) noexcept = default;
 SparseCholesky& SparseCholesky::operator=(SparseCholesky&&) noexcept = default;
 
-void SparseCholesky::factor(const Eigen::SparseMatrix<double>& A, const std::string& what)
+void SparseCholesky::factor(const Eigen::SparseMatrix<double>& A, const std::string& what,
+                            const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>* ordering)
 {
+  const std::string failure = what + ": the linear system is singular or not positive definite (too few or "
+                                     "degenerate constraints, or NaN in the mesh)";
+  impl_->cholmod.reset();
+  impl_->eigen.reset();
 #ifdef TAGMESH_HAVE_CHOLMOD
-  // Supernodal pays off on large systems (BLAS on dense supernodes); below ~100k unknowns
-  // the simplicial factorisation is faster (measured: docs/deformation.md).
-  impl_->solver.setMode(A.rows() < kSupernodalFrom ? Eigen::CholmodSimplicialLLt : Eigen::CholmodSupernodalLLt);
+  if (A.rows() >= kSupernodalFrom) {
+    impl_->cholmod = std::make_unique<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>>();
+    impl_->cholmod->compute(A);
+    if (impl_->cholmod->info() != Eigen::Success)
+      throw Error(failure);
+    return;
+  }
 #endif
-  impl_->solver.compute(A);
-  if (impl_->solver.info() != Eigen::Success)
-    throw Error(what + ": the linear system is singular or not positive definite (too few or degenerate "
-                       "constraints, or NaN in the mesh)");
+  if (ordering) {
+    impl_->P = *ordering;
+  } else {
+    Eigen::AMDOrdering<int> amd;
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse;
+    amd(A.selfadjointView<Eigen::Lower>(), inverse); // Eigen's orderings return P^-1
+    impl_->P = inverse.inverse();
+  }
+  Eigen::SparseMatrix<double> PA;
+  PA = A.selfadjointView<Eigen::Lower>().twistedBy(impl_->P);
+  impl_->eigen = std::make_unique<
+      Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>>();
+  impl_->eigen->compute(PA);
+  if (impl_->eigen->info() != Eigen::Success)
+    throw Error(failure);
 }
 
 Eigen::MatrixXd SparseCholesky::solve(const Eigen::MatrixXd& B) const
 {
-  Eigen::MatrixXd X = impl_->solver.solve(B);
+  Eigen::MatrixXd X;
+#ifdef TAGMESH_HAVE_CHOLMOD
+  if (impl_->cholmod)
+    X = impl_->cholmod->solve(B);
+#endif
+  if (impl_->eigen)
+    X = impl_->P.transpose() * impl_->eigen->solve(impl_->P * B);
+  if (X.rows() == 0)
+    throw std::logic_error("SparseCholesky::solve before factor");
   if (!X.allFinite())
     throw Error("sparse solve produced non-finite values (degenerate system)");
   return X;
@@ -50,9 +79,9 @@ Eigen::MatrixXd SparseCholesky::solve(const Eigen::MatrixXd& B) const
 const char* SparseCholesky::backend()
 {
 #ifdef TAGMESH_HAVE_CHOLMOD
-  return "CHOLMOD (simplicial LLT below 100k unknowns, supernodal above)";
+  return "Eigen simplicial LLT below 100k unknowns, CHOLMOD supernodal LLT above";
 #else
-  return "Eigen SimplicialLDLT";
+  return "Eigen simplicial LLT";
 #endif
 }
 

@@ -67,7 +67,7 @@ PreparedModel prepareSurfaceFit(const TriangleMesh& model, const SurfaceFitOptio
   p.model = model;
   p.connectivity = MeshConnectivity::build(model.F, model.V.rows());
   const auto anchors = strideVertices(static_cast<int>(model.V.rows()), o.pass1Stride);
-  p.pass1 = laplacianSurfaceOptimization(model, anchors, surfacePointPositions(anchors, model), o.pass1);
+  p.pass1 = laplacianSurfaceOptimization(model, p.connectivity, anchors, surfacePointPositions(anchors, model), o.pass1);
   p.seconds = since(t);
   return p;
 }
@@ -98,7 +98,7 @@ SurfaceFit fitSurface(const PreparedModel& pm, const std::vector<SurfacePoint>& 
   if (o.pass2.weight == o.lsd.weight && !o.pass2.anchorFeatures)
     fit.fitted = laplacianSurfaceOptimization(fit.lsd, system, imageLandmarks, o.pass2);
   else
-    fit.fitted = laplacianSurfaceOptimization(fit.lsd, fit.landmarks, imageLandmarks, o.pass2);
+    fit.fitted = laplacianSurfaceOptimization(fit.lsd, pm.connectivity, fit.landmarks, imageLandmarks, o.pass2);
   fit.secondsPass2 = since(t);
   return fit;
 }

@@ -14,6 +14,7 @@
 #include "tagmesh/deformation/SurfacePoints.h"
 #include "tagmesh/deformation/TriangleMesh.h"
 
+#include <memory>
 #include <vector>
 
 namespace tagmesh {
@@ -43,6 +44,10 @@ std::vector<int> featureVertices(const TriangleMesh& mesh, const MeshConnectivit
 /// One LSO pass with its own factorisation (anchors and, with anchorFeatures, the creases).
 TriangleMesh laplacianSurfaceOptimization(const TriangleMesh& mesh, const std::vector<SurfacePoint>& anchors,
                                           const Eigen::MatrixX3d& anchorTargets, const LsoOptions& options = {});
+/// The same with the connectivity of `mesh`'s triangles given (computed once per model).
+TriangleMesh laplacianSurfaceOptimization(const TriangleMesh& mesh, std::shared_ptr<const MeshConnectivity> connectivity,
+                                          const std::vector<SurfacePoint>& anchors, const Eigen::MatrixX3d& anchorTargets,
+                                          const LsoOptions& options = {});
 
 /// One LSO pass reusing a factored system of `mesh`'s triangles (its points are the anchors;
 /// options.anchorFeatures is ignored: creases are projected). Used by the fit, whose LSD and

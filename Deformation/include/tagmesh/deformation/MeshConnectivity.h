@@ -20,6 +20,12 @@ struct MeshConnectivity {
   std::vector<Eigen::Vector2i> edges;           ///< unique edges (a < b)
   std::vector<Eigen::Vector2i> edgeFaces;       ///< the (up to) two triangles of each edge, -1 when absent
   Eigen::SparseMatrix<double> L, Lt, LtL;       ///< uniform Laplacian I - D^-1 N, its transpose, L^T L
+  /// Fill-reducing ordering (AMD) of the pattern of L^T L, which every constrained system of
+  /// these triangles shares (constraint couplings stay inside triangles, hence inside it).
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> ordering;
+
+  /// L^T L + w^2 C^T C, written into L^T L's pattern (C: points on these triangles).
+  Eigen::SparseMatrix<double> constrainedNormalMatrix(const Eigen::SparseMatrix<double>& C, double w2) const;
 
   int ringSize(Eigen::Index i) const { return ringStart[i + 1] - ringStart[i]; }
 

@@ -18,7 +18,10 @@ struct SurfaceFitOptions {
   int pass1Stride = 70;  ///< pass-1 anchors: every 70th vertex (40 on the 2833-vertex model)
   LsoOptions pass1;      ///< pass 1: creases anchored, vertices projected back onto the model
   LsdOptions lsd;        ///< landmark weight, rotation iterations
-  LsoOptions pass2 = pass2Defaults(); ///< image landmarks and creases as anchors
+  /// Image landmarks and creases as anchors. (With anchorFeatures false and the LSD weight,
+  /// pass 2 would reuse LSD's factorisation, about 10 ms faster on the 2833-vertex model, but
+  /// the creases then lose up to 1.6 mm: docs/deformation.md.)
+  LsoOptions pass2 = pass2Defaults();
 
   static LsoOptions pass2Defaults()
   {
