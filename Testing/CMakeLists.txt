@@ -1,4 +1,7 @@
-# Cross-module tests: the installed package used from a downstream project.
+# Cross-module tests: the command's subcommands, and the installed package used from a
+# downstream project.
+add_subdirectory(Commands)
+
 add_test(NAME Install.DownstreamFindPackage
   COMMAND ${CMAKE_COMMAND}
     -DTAGMESH_BINARY_DIR=${PROJECT_BINARY_DIR}
@@ -6,3 +9,8 @@ add_test(NAME Install.DownstreamFindPackage
     -DWORK_DIR=${PROJECT_BINARY_DIR}/Testing/install-test
     -P ${CMAKE_CURRENT_SOURCE_DIR}/Install/RunDownstream.cmake)
 set_tests_properties(Install.DownstreamFindPackage PROPERTIES TIMEOUT 600)
+
+option(TAGMESH_BUILD_BENCHMARKS "Build the benchmarks (Testing/Benchmarks)" ON)
+if(TAGMESH_BUILD_BENCHMARKS)
+  add_subdirectory(Benchmarks)
+endif()

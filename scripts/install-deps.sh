@@ -8,11 +8,11 @@ PACKAGES=(
   libinsighttoolkit5-dev libgdcm-tools dcmtk
   libvtk9-dev
   libopencv-dev
-  libeigen3-dev libsuitesparse-dev
+  libeigen3-dev libsuitesparse-dev libopenblas0-pthread
   libcgal-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev
-  xvfb xauth
+  xvfb xauth time
 )
 
 missing=()

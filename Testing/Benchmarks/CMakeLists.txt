@@ -1,0 +1,9 @@
+# Benchmarks (Google Benchmark): not tests, not run by ctest. scripts/benchmark-deformation.sh
+# runs them and records peak memory. CGAL (GPL parts, heavy compile) stays in CgalArap.cxx.
+find_package(benchmark REQUIRED)
+find_package(CGAL REQUIRED)
+add_executable(TagMeshDeformationBenchmarks DeformationBenchmark.cxx CgalArap.cxx)
+target_include_directories(TagMeshDeformationBenchmarks PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Support)
+target_link_libraries(TagMeshDeformationBenchmarks PRIVATE TagMesh::Deformation benchmark::benchmark CGAL::CGAL)
+target_compile_definitions(TagMeshDeformationBenchmarks PRIVATE
+  TAGMESH_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data" CGAL_EIGEN3_ENABLED)

@@ -1,0 +1,5 @@
+# Tests of the tagmesh command's subcommands (exit codes, messages, outputs).
+tagmesh_add_gtest(TagMeshCommandTests DeformCommandTest.cxx)
+target_link_libraries(TagMeshCommandTests PRIVATE TagMesh::Deformation)
+target_compile_definitions(TagMeshCommandTests PRIVATE TAGMESH_EXE="$<TARGET_FILE:tagmesh>")
+add_dependencies(TagMeshCommandTests tagmesh)
