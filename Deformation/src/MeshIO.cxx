@@ -1,6 +1,7 @@
 #include "tagmesh/deformation/MeshIO.h"
 
 #include "tagmesh/segmentation/Error.h"
+#include "tagmesh/segmentation/OutputStage.h"
 
 #include <vtkCellArray.h>
 #include <vtkOBJReader.h>
@@ -98,52 +99,43 @@ vtkSmartPointer<vtkPolyData> readPolyData(const fs::path& path)
 void writePolyData(vtkPolyData* mesh, const fs::path& path)
 {
   const std::string ext = lowerExtension(path);
-  // Same extension on the temporary name: some writers pick their format by it.
-  const fs::path tmp = path.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" + path.filename().string());
-  int ok = 0;
-  if (ext == ".vtp") {
-    auto w = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
-    w->SetInputData(mesh);
-    w->SetFileName(tmp.c_str());
-    w->SetDataModeToAppended();
-    w->SetCompressorTypeToZLib();
-    ok = w->Write();
-  } else if (ext == ".vtk") {
-    auto w = vtkSmartPointer<vtkPolyDataWriter>::New();
-    w->SetInputData(mesh);
-    w->SetFileName(tmp.c_str());
-    w->SetFileVersion(42); // readable by older VTK and by most tools
-    ok = w->Write();
-  } else if (ext == ".stl") {
-    auto w = vtkSmartPointer<vtkSTLWriter>::New();
-    w->SetInputData(mesh);
-    w->SetFileName(tmp.c_str());
-    w->SetFileTypeToBinary();
-    ok = w->Write();
-  } else if (ext == ".obj") {
-    auto w = vtkSmartPointer<vtkOBJWriter>::New();
-    w->SetInputData(mesh);
-    w->SetFileName(tmp.c_str());
-    ok = w->Write();
-  } else if (ext == ".ply") {
+  if (ext != ".vtp" && ext != ".vtk" && ext != ".stl" && ext != ".obj" && ext != ".ply")
+    throw Error(path.string() + ": unknown mesh extension '" + ext + "' (expected " + kFormats + ")");
+  writeThroughTemporary(path, [&](const fs::path& tmp) {
+    if (ext == ".vtp") {
+      auto w = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+      w->SetInputData(mesh);
+      w->SetFileName(tmp.c_str());
+      w->SetDataModeToAppended();
+      w->SetCompressorTypeToZLib();
+      return w->Write() == 1;
+    }
+    if (ext == ".vtk") {
+      auto w = vtkSmartPointer<vtkPolyDataWriter>::New();
+      w->SetInputData(mesh);
+      w->SetFileName(tmp.c_str());
+      w->SetFileVersion(42); // readable by older VTK and by most tools
+      return w->Write() == 1;
+    }
+    if (ext == ".stl") {
+      auto w = vtkSmartPointer<vtkSTLWriter>::New();
+      w->SetInputData(mesh);
+      w->SetFileName(tmp.c_str());
+      w->SetFileTypeToBinary();
+      return w->Write() == 1;
+    }
+    if (ext == ".obj") {
+      auto w = vtkSmartPointer<vtkOBJWriter>::New();
+      w->SetInputData(mesh);
+      w->SetFileName(tmp.c_str());
+      return w->Write() == 1;
+    }
     auto w = vtkSmartPointer<vtkPLYWriter>::New();
     w->SetInputData(mesh);
     w->SetFileName(tmp.c_str());
     w->SetFileTypeToBinary();
-    ok = w->Write();
-  } else {
-    throw Error(path.string() + ": unknown mesh extension '" + ext + "' (expected " + kFormats + ")");
-  }
-  std::error_code ec;
-  if (!ok) {
-    fs::remove(tmp, ec);
-    throw Error("cannot write mesh " + path.string());
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw Error("cannot write mesh " + path.string() + ": " + ec.message());
-  }
+    return w->Write() == 1;
+  });
 }
 
 TriangleMesh toTriangleMesh(vtkPolyData* mesh, const std::string& what)

@@ -2,6 +2,7 @@
 
 #include "tagmesh/segmentation/CsvTable.h"
 #include "tagmesh/segmentation/Error.h"
+#include "tagmesh/segmentation/OutputStage.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -75,13 +76,7 @@ void writeQualityHistogramPng(const QualitySeries& series, int bins, const std::
     cv::rectangle(img, p + cv::Point(0, -10), p + cv::Point(12, 0), colours[s % 4], cv::FILLED);
     cv::putText(img, text, p + cv::Point(18, 0), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0));
   }
-  const std::string tmp = path.string() + ".tmp.png";
-  if (!cv::imwrite(tmp, img))
-    throw Error("cannot write " + path.string());
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec)
-    throw Error("cannot write " + path.string() + ": " + ec.message());
+  writeThroughTemporary(path, [&img](const std::filesystem::path& tmp) { return cv::imwrite(tmp.string(), img); });
 }
 
 } // namespace tagmesh

@@ -61,23 +61,31 @@ void OutputStage::commit()
   committed_ = true;
 }
 
+void writeThroughTemporary(const fs::path& path, const std::function<bool(const fs::path&)>& write)
+{
+  const fs::path tmp = path.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" + path.filename().string());
+  std::error_code ec;
+  bool ok = false;
+  try {
+    ok = write(tmp);
+  } catch (...) {
+    fs::remove(tmp, ec);
+    throw;
+  }
+  if (ok)
+    fs::rename(tmp, path, ec);
+  if (!ok || ec) {
+    fs::remove(tmp, ec);
+    throw Error("cannot write " + path.string() + (ec ? ": " + ec.message() : std::string()));
+  }
+}
+
 void writeFileAtomically(const fs::path& path, const std::string& text)
 {
-  const fs::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
-  {
+  writeThroughTemporary(path, [&text](const fs::path& tmp) {
     std::ofstream out(tmp, std::ios::binary);
-    if (!out)
-      throw Error("cannot write " + path.string());
-    out << text;
-    if (!out.flush())
-      throw Error("cannot write " + path.string() + " (disk full?)");
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw Error("cannot write " + path.string());
-  }
+    return out && (out << text) && out.flush();
+  });
 }
 
 } // namespace tagmesh

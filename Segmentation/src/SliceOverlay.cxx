@@ -1,6 +1,7 @@
 #include "tagmesh/segmentation/SliceOverlay.h"
 
 #include "tagmesh/segmentation/Error.h"
+#include "tagmesh/segmentation/OutputStage.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -63,13 +64,7 @@ void writeSliceOverlay(const SliceImage& image, int frame, const std::string& sl
   if (!options.title.empty())
     cv::putText(color, options.title, cv::Point(6, 18), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1,
                 cv::LINE_AA);
-  const std::string tmp = png.string() + ".tmp.png";
-  if (!cv::imwrite(tmp, color))
-    throw Error("cannot write " + png.string());
-  std::error_code ec;
-  std::filesystem::rename(tmp, png, ec);
-  if (ec)
-    throw Error("cannot write " + png.string() + ": " + ec.message());
+  writeThroughTemporary(png, [&color](const std::filesystem::path& tmp) { return cv::imwrite(tmp.string(), color); });
 }
 
 } // namespace tagmesh

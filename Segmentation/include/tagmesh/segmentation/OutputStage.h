@@ -3,6 +3,7 @@
 // output folder and moved into place only by commit(). A run that throws (or is killed)
 // before commit() leaves the output folder exactly as it was.
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -32,5 +33,11 @@ private:
 
 /// Writes `text` to `path` through a temporary sibling and a rename.
 void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
+
+/// Calls `write` with a temporary sibling of `path` (same extension, for writers that choose
+/// their format by it), then renames it to `path`. Throws Error, leaving nothing behind,
+/// when `write` returns false or the rename fails.
+void writeThroughTemporary(const std::filesystem::path& path,
+                           const std::function<bool(const std::filesystem::path& temporary)>& write);
 
 } // namespace tagmesh
