@@ -10,20 +10,6 @@
 
 namespace tagmesh {
 
-std::vector<std::vector<int>> vertexNeighbors(const Eigen::MatrixX3i& F, Eigen::Index n)
-{
-  const auto c = MeshConnectivity::build(F, n);
-  std::vector<std::vector<int>> nb(n);
-  for (Eigen::Index i = 0; i < n; ++i)
-    nb[i].assign(c->ring.begin() + c->ringStart[i], c->ring.begin() + c->ringStart[i + 1]);
-  return nb;
-}
-
-Eigen::SparseMatrix<double> uniformLaplacian(const Eigen::MatrixX3i& F, Eigen::Index n)
-{
-  return MeshConnectivity::build(F, n)->L;
-}
-
 Eigen::MatrixX3d cotangentDelta(const TriangleMesh& m, const MeshConnectivity& c)
 {
   // Per edge: w = (cot a + cot b) / 2 over its two triangles, clamped positive as in
@@ -59,7 +45,7 @@ Eigen::MatrixX3d cotangentDelta(const TriangleMesh& m, const MeshConnectivity& c
 Eigen::SparseMatrix<double> cotangentLaplacian(const TriangleMesh& m)
 {
   const Eigen::Index n = m.V.rows();
-  vertexNeighbors(m.F, n); // same input checks as the uniform one
+  MeshConnectivity::build(m.F, n); // same input checks as the uniform one
   std::vector<Eigen::Triplet<double>> w;
   w.reserve(m.F.rows() * 6);
   for (Eigen::Index f = 0; f < m.F.rows(); ++f)

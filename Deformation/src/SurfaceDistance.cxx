@@ -79,17 +79,8 @@ std::vector<SurfacePoint> embedOnSurface(const Eigen::MatrixX3d& P, const Triang
   std::vector<vtkIdType> cells;
   closest(P, surface, Q, cells);
   std::vector<SurfacePoint> out;
-  for (Eigen::Index i = 0; i < P.rows(); ++i) {
-    const int f = static_cast<int>(cells[i]);
-    const Eigen::Vector3d a = surface.V.row(surface.F(f, 0)), b = surface.V.row(surface.F(f, 1)),
-                          c = surface.V.row(surface.F(f, 2)), q = Q.row(i);
-    // Barycentric coordinates of q in (a, b, c) by least squares on the two edge vectors.
-    Eigen::Matrix<double, 3, 2> E;
-    E << b - a, c - a;
-    const Eigen::Vector2d uv = (E.transpose() * E).ldlt().solve(E.transpose() * (q - a));
-    const double u = std::clamp(uv[0], 0.0, 1.0), v = std::clamp(uv[1], 0.0, 1.0 - u);
-    out.push_back(SurfacePoint::inTriangle(f, u, v));
-  }
+  for (Eigen::Index i = 0; i < P.rows(); ++i)
+    out.push_back(surfacePointIn(surface, static_cast<int>(cells[i]), Q.row(i).transpose()));
   return out;
 }
 

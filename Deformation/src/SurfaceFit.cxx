@@ -46,11 +46,7 @@ std::vector<SurfacePoint> reembed(const std::vector<SurfacePoint>& original, con
         const double d = (x - q).squaredNorm();
         if (d < best) {
           best = d;
-          Eigen::Matrix<double, 3, 2> E;
-          E << b - a, cc - a;
-          const Eigen::Vector2d uv = (E.transpose() * E).ldlt().solve(E.transpose() * (x - a));
-          const double u = std::clamp(uv[0], 0.0, 1.0);
-          sp = SurfacePoint::inTriangle(f, u, std::clamp(uv[1], 0.0, 1.0 - u));
+          sp = surfacePointIn(moved, f, x);
         }
       }
     out.push_back(sp);

@@ -2,6 +2,8 @@
 
 #include "tagmesh/segmentation/Error.h"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <limits>
 
@@ -52,6 +54,16 @@ Eigen::SparseMatrix<double> surfacePointMatrix(const std::vector<SurfacePoint>& 
 Eigen::MatrixX3d surfacePointPositions(const std::vector<SurfacePoint>& points, const TriangleMesh& mesh)
 {
   return surfacePointMatrix(points, mesh) * mesh.V;
+}
+
+SurfacePoint surfacePointIn(const TriangleMesh& m, int f, const Eigen::Vector3d& q)
+{
+  const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), c = m.V.row(m.F(f, 2));
+  Eigen::Matrix<double, 3, 2> E;
+  E << b - a, c - a;
+  const Eigen::Vector2d uv = (E.transpose() * E).ldlt().solve(E.transpose() * (q - a));
+  const double u = std::clamp(uv[0], 0.0, 1.0);
+  return SurfacePoint::inTriangle(f, u, std::clamp(uv[1], 0.0, 1.0 - u));
 }
 
 std::vector<SurfacePoint> strideVertices(int vertexCount, int stride)

@@ -1,5 +1,7 @@
 // Global similarity, LSO, LSD and radius ratio on analytic cases.
+#include "tagmesh/deformation/Laplacian.h"
 #include "tagmesh/deformation/LaplacianSurfaceDeformation.h"
+#include "tagmesh/deformation/MeshConnectivity.h"
 #include "tagmesh/deformation/LaplacianSurfaceOptimization.h"
 #include "tagmesh/deformation/MeshIO.h"
 #include "tagmesh/deformation/Similarity.h"
@@ -178,6 +180,36 @@ TEST(LSD, BadControlsAreErrors)
                                         SurfacePoint::atVertex(2)};
   EXPECT_NE(errorOf([&] { laplacianSurfaceDeformation(m, c2, Eigen::MatrixX3d::Zero(2, 3)); }).find("targets"),
             std::string::npos);
+}
+
+TEST(Laplacian, CotangentDeltaEqualsTheCotangentMatrixAndIsNormalOnASphere)
+{
+  TriangleMesh m = icosphere(3, 10.0);
+  const auto c = MeshConnectivity::build(m.F, m.V.rows());
+  const Eigen::MatrixX3d d = cotangentDelta(m, *c);
+  EXPECT_LT((d - cotangentLaplacian(m) * m.V).cwiseAbs().maxCoeff(), 1e-12);
+  // Mean-curvature normals of a sphere point along the radius.
+  for (Eigen::Index i = 0; i < m.V.rows(); ++i)
+    EXPECT_GT(d.row(i).normalized().dot(m.V.row(i).normalized()), 0.999);
+  // The uniform Laplacian's rows sum to zero.
+  EXPECT_LT((c->L * Eigen::VectorXd::Ones(m.V.rows())).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(Anchors, FarthestPointAnchorsAreSpreadWiderThanStrideAnchors)
+{
+  const TriangleMesh m = icosphere(3, 30.0);
+  auto minGap = [&m](const std::vector<SurfacePoint>& a) {
+    const Eigen::MatrixX3d P = surfacePointPositions(a, m);
+    double g = 1e300;
+    for (Eigen::Index i = 0; i < P.rows(); ++i)
+      for (Eigen::Index j = i + 1; j < P.rows(); ++j)
+        g = std::min(g, (P.row(i) - P.row(j)).norm());
+    return g;
+  };
+  const auto stride = strideVertices(static_cast<int>(m.V.rows()), 16);
+  const auto fps = farthestPointVertices(m, static_cast<int>(stride.size()));
+  EXPECT_EQ(fps.size(), stride.size());
+  EXPECT_GT(minGap(fps), 1.5 * minGap(stride));
 }
 
 TEST(TriangleQuality, RadiusRatioIsTheReciprocalOfVtkTriangleRadiusRatio)

@@ -10,11 +10,7 @@
 
 namespace tagmesh {
 
-/// One-ring neighbours of every vertex (sorted). Throws Error on an isolated vertex.
-std::vector<std::vector<int>> vertexNeighbors(const Eigen::MatrixX3i& F, Eigen::Index vertexCount);
-
-/// Uniform (umbrella) Laplacian I - D^-1 N.
-Eigen::SparseMatrix<double> uniformLaplacian(const Eigen::MatrixX3i& F, Eigen::Index vertexCount);
+// The uniform (umbrella) Laplacian I - D^-1 N and the one-rings: MeshConnectivity.h.
 
 /// Row-normalised cotangent Laplacian I - D^-1 W, w_ij = (cot a_ij + cot b_ij) / 2 (clamped
 /// at 1e-6 so that obtuse configurations keep a positive weight). Its rows applied to V give

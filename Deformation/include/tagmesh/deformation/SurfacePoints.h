@@ -26,6 +26,10 @@ Eigen::SparseMatrix<double> surfacePointMatrix(const std::vector<SurfacePoint>& 
 /// Positions of the points on `mesh` (m x 3).
 Eigen::MatrixX3d surfacePointPositions(const std::vector<SurfacePoint>& points, const TriangleMesh& mesh);
 
+/// The point of triangle `f` closest to q's barycentric coordinates (q on or near the
+/// triangle; coordinates clamped into it).
+SurfacePoint surfacePointIn(const TriangleMesh& mesh, int f, const Eigen::Vector3d& q);
+
 /// Every `stride`-th vertex (0, stride, 2 stride, ...), as anchors for LSO pass 1.
 std::vector<SurfacePoint> strideVertices(int vertexCount, int stride);
 /// `count` vertices spread evenly by farthest-point sampling (Euclidean), from vertex 0.
