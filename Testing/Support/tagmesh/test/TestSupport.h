@@ -9,6 +9,7 @@
 #include <functional>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace tagmesh::test {
 
@@ -42,7 +43,8 @@ struct CommandResult {
 /// Runs `tagmesh <args>` with stdout discarded and stderr captured.
 inline CommandResult runTagmesh(const std::string& args)
 {
-  const std::filesystem::path errFile = tempDir("stderr.txt");
+  // One file per test process: ctest runs tests in parallel.
+  const std::filesystem::path errFile = tempDir("stderr-" + std::to_string(::getpid()) + ".txt");
   const std::string cmd = std::string(TAGMESH_EXE) + " " + args + " >/dev/null 2>" + errFile.string();
   const int status = std::system(cmd.c_str());
   CommandResult r;
