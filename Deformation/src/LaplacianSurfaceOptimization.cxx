@@ -53,23 +53,45 @@ std::vector<char> creaseEdges(const TriangleMesh& m, const MeshConnectivity& c, 
   return out;
 }
 
+/// Vertices of crease edges and their one-rings.
+std::vector<char> creaseBand(const MeshConnectivity& c, const std::vector<char>& crease)
+{
+  std::vector<char> on(c.vertexCount, 0);
+  for (std::size_t e = 0; e < c.edges.size(); ++e)
+    if (crease[e])
+      on[c.edges[e][0]] = on[c.edges[e][1]] = 1;
+  std::vector<char> band = on;
+  for (Eigen::Index i = 0; i < c.vertexCount; ++i)
+    if (on[i])
+      for (int k = c.ringStart[i]; k < c.ringStart[i + 1]; ++k)
+        band[c.ring[k]] = 1;
+  return band;
+}
+
+/// The LSO target when creases are not anchored: on the creases and their one-rings the
+/// mesh's own uniform Laplacian, so those rows ask for no change there and the creases keep
+/// their shape (projectBack() then puts that band back exactly).
+Eigen::MatrixX3d unanchoredCreaseDelta(const TriangleMesh& mesh, const MeshConnectivity& c,
+                                       const std::vector<char>& crease, LsoTarget target)
+{
+  Eigen::MatrixX3d delta = lsoTargetDelta(mesh, c, target);
+  const std::vector<char> band = creaseBand(c, crease);
+  const Eigen::MatrixX3d own = c.L * mesh.V;
+  for (Eigen::Index i = 0; i < c.vertexCount; ++i)
+    if (band[i])
+      delta.row(i) = own.row(i);
+  return delta;
+}
+
 /// Moves the free vertices of `out` back onto `input`: crease vertices and their one-rings to
 /// where they were, the others onto the nearest triangle around them (two rings of the input,
 /// enough for the short moves of a relaxation).
 void projectBack(TriangleMesh& out, const TriangleMesh& input, const MeshConnectivity& c,
                  const std::vector<char>& crease, const std::vector<char>& held, bool surface)
 {
-  std::vector<char> creaseVertex(c.vertexCount, 0);
-  for (std::size_t e = 0; e < c.edges.size(); ++e)
-    if (crease[e])
-      creaseVertex[c.edges[e][0]] = creaseVertex[c.edges[e][1]] = 1;
   // The crease vertices and their one-rings stay as they were: sliding along a crease, or
   // across it, cuts its corners.
-  std::vector<char> keep = creaseVertex;
-  for (Eigen::Index i = 0; i < c.vertexCount; ++i)
-    if (creaseVertex[i])
-      for (int k = c.ringStart[i]; k < c.ringStart[i + 1]; ++k)
-        keep[c.ring[k]] = 1;
+  const std::vector<char> keep = creaseBand(c, crease);
   std::vector<int> candidates;
   for (Eigen::Index i = 0; i < c.vertexCount; ++i) {
     if (held[i] || (!keep[i] && !surface))
@@ -153,11 +175,11 @@ TriangleMesh laplacianSurfaceOptimization(const TriangleMesh& mesh, std::shared_
     }
   }
   const ConstrainedLaplacian system(c, mesh, all, o.weight, "LSO");
+  if (!o.anchorFeatures)
+    return laplacianSurfaceOptimization(mesh, system, targets, o);
   TriangleMesh out = mesh;
   out.V = system.solve(lsoTargetDelta(mesh, *c, o.target), targets);
-  const std::vector<char> crease =
-      o.anchorFeatures ? std::vector<char>(c->edges.size(), 0) : creaseEdges(mesh, *c, o.featureAngle);
-  projectBack(out, mesh, *c, crease, heldVertices(mesh, all), o.projectToInput);
+  projectBack(out, mesh, *c, std::vector<char>(c->edges.size(), 0), heldVertices(mesh, all), o.projectToInput);
   return out;
 }
 
@@ -166,9 +188,9 @@ TriangleMesh laplacianSurfaceOptimization(const TriangleMesh& mesh, const Constr
 {
   const MeshConnectivity& c = system.connectivity();
   TriangleMesh out = mesh;
-  out.V = system.solve(lsoTargetDelta(mesh, c, o.target), anchorTargets);
-  projectBack(out, mesh, c, creaseEdges(mesh, c, o.featureAngle), heldVertices(mesh, system.points()),
-              o.projectToInput);
+  const std::vector<char> crease = creaseEdges(mesh, c, o.featureAngle);
+  out.V = system.solve(unanchoredCreaseDelta(mesh, c, crease, o.target), anchorTargets);
+  projectBack(out, mesh, c, crease, heldVertices(mesh, system.points()), o.projectToInput);
   return out;
 }
 

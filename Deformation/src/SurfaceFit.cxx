@@ -16,7 +16,8 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 
 /// The points `onModel` (on the model's surface, near the triangles of `original`) embedded
 /// in `moved`, a tangentially relaxed copy of the model: the closest point among the
-/// triangles two rings around the original triangle.
+/// triangles around the original triangle's vertices (pass 1 moves vertices by a fraction of
+/// an edge).
 std::vector<SurfacePoint> reembed(const std::vector<SurfacePoint>& original, const Eigen::MatrixX3d& onModel,
                                   const TriangleMesh& moved, const MeshConnectivity& c)
 {
@@ -30,10 +31,6 @@ std::vector<SurfacePoint> reembed(const std::vector<SurfacePoint>& original, con
     else
       for (int j = 0; j < 3; ++j)
         verts.push_back(moved.F(p.triangle, j));
-    const std::size_t seeds = verts.size();
-    for (std::size_t s = 0; s < seeds; ++s)
-      for (int r = c.ringStart[verts[s]]; r < c.ringStart[verts[s] + 1]; ++r)
-        verts.push_back(c.ring[r]);
     const Eigen::Vector3d q = onModel.row(k);
     double best = 1e300;
     SurfacePoint sp = p;

@@ -31,6 +31,7 @@ int vtkTagMeshLaplacianOptimizationFilter::RequestData(vtkInformation*, vtkInfor
     o.target = static_cast<tagmesh::LsoTarget>(this->Target);
     o.weight = this->AnchorWeight;
     o.featureAngle = this->FeatureAngle;
+    o.anchorFeatures = this->AnchorFeatures;
     o.projectToInput = this->ProjectToInput;
     std::vector<tagmesh::SurfacePoint> anchors = this->Anchors;
     Eigen::MatrixX3d targets;
@@ -56,6 +57,7 @@ void vtkTagMeshLaplacianOptimizationFilter::PrintSelf(ostream& os, vtkIndent ind
   os << indent << "AnchorStride: " << this->AnchorStride << "\n"
      << indent << "AnchorWeight: " << this->AnchorWeight << "\n"
      << indent << "FeatureAngle: " << this->FeatureAngle << "\n"
+     << indent << "AnchorFeatures: " << this->AnchorFeatures << "\n"
      << indent << "ProjectToInput: " << this->ProjectToInput << "\n"
      << indent << "Target: " << tagmesh::toString(static_cast<tagmesh::LsoTarget>(this->Target)) << "\n"
      << indent << "Anchors: " << this->Anchors.size() << "\n";

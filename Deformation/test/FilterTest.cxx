@@ -80,10 +80,12 @@ TEST(StageFilters, ChainedAsOnePipelineGiveTheFourFilterResult)
   vtkNew<vtkTagMeshLaplacianDeformationFilter> lsd;
   lsd->SetInputConnection(global->GetOutputPort());
   lsd->SetControlPoints(expected.landmarks, toPoints(c.image));
+  lsd->SetIterations(SurfaceFitOptions::lsdDefaults().iterations);
   vtkNew<vtkTagMeshLaplacianOptimizationFilter> pass2;
   pass2->SetInputConnection(lsd->GetOutputPort());
   pass2->SetAnchors(expected.landmarks, toPoints(c.image));
   pass2->SetAnchorWeight(SurfaceFitOptions::pass2Defaults().weight);
+  pass2->SetAnchorFeatures(SurfaceFitOptions::pass2Defaults().anchorFeatures);
   pass2->Update();
   EXPECT_LT((pointsOf(pass2->GetOutput()) - expected.fitted.V).cwiseAbs().maxCoeff(), 1e-9);
 }

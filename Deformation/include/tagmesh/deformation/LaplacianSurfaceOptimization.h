@@ -6,9 +6,9 @@
 //   delta = L_c V (cotangent):  triangle shape optimisation: the uniform Laplacian regularises
 //                               triangles while the cotangent normals keep the shape (default);
 //   delta = (n.L_u V) n:        the uniform Laplacian of the input without its tangential part.
-// Creases (edges with a dihedral angle above featureAngle, e.g. the base rim) are kept, either
-// by anchoring their vertices or by projecting them back onto the input's crease lines, and
-// the other vertices may be projected back onto the input surface: the pass then changes
+// Creases (edges with a dihedral angle above featureAngle, e.g. the base rim) are kept, by
+// anchoring their vertices or, with a shared system, by asking no change of them, and the
+// other vertices may be projected back onto the input surface: the pass then changes
 // triangle shapes, not the surface.
 #include "tagmesh/deformation/ConstrainedLaplacian.h"
 #include "tagmesh/deformation/SurfacePoints.h"
@@ -34,7 +34,8 @@ struct LsoOptions {
   LsoTarget target = LsoTarget::CotangentNormals; ///< chosen by measurement: docs/deformation.md
   double weight = 1.0;          ///< anchor weight
   double featureAngle = 35.0;   ///< creases: edges with a dihedral angle above this (degrees); 0 = none
-  bool anchorFeatures = true;   ///< true: crease vertices are anchors; false: projected onto the creases
+  bool anchorFeatures = true;   ///< true: crease vertices are anchors; false: they and their
+                                ///< one-rings are put back where they were
   bool projectToInput = true;   ///< move the other free vertices back onto the input surface
 };
 
@@ -49,9 +50,10 @@ TriangleMesh laplacianSurfaceOptimization(const TriangleMesh& mesh, std::shared_
                                           const std::vector<SurfacePoint>& anchors, const Eigen::MatrixX3d& anchorTargets,
                                           const LsoOptions& options = {});
 
-/// One LSO pass reusing a factored system of `mesh`'s triangles (its points are the anchors;
-/// options.anchorFeatures is ignored: creases are projected). Used by the fit, whose LSD and
-/// LSO pass 2 share one factorisation.
+/// One LSO pass reusing a factored system of `mesh`'s triangles (its points are the anchors).
+/// options.anchorFeatures is ignored: on the creases and their one-rings the target is the
+/// mesh's own uniform Laplacian (no change asked) and those vertices are put back exactly.
+/// Used by the fit, whose LSD and LSO pass 2 share one factorisation.
 TriangleMesh laplacianSurfaceOptimization(const TriangleMesh& mesh, const ConstrainedLaplacian& system,
                                           const Eigen::MatrixX3d& anchorTargets, const LsoOptions& options = {});
 

@@ -17,16 +17,27 @@ namespace tagmesh {
 struct SurfaceFitOptions {
   int pass1Stride = 70;  ///< pass-1 anchors: every 70th vertex (40 on the 2833-vertex model)
   LsoOptions pass1;      ///< pass 1: creases anchored, vertices projected back onto the model
-  LsdOptions lsd;        ///< landmark weight, rotation iterations
-  /// Image landmarks and creases as anchors. (With anchorFeatures false and the LSD weight,
-  /// pass 2 would reuse LSD's factorisation, about 10 ms faster on the 2833-vertex model, but
-  /// the creases then lose up to 1.6 mm: docs/deformation.md.)
+  LsdOptions lsd = lsdDefaults(); ///< landmark weight, rotation iterations
+  /// After the global similarity the remaining rotations are small: LSD started from the
+  /// landmarks' similarity needs no re-estimation here (same accuracy measured with 0, 1 and
+  /// 2 iterations, docs/deformation.md), which saves two solves.
+  static LsdOptions lsdDefaults()
+  {
+    LsdOptions o;
+    o.iterations = 0;
+    return o;
+  }
+  /// Image landmarks as anchors with LSD's weight, so that pass 2 reuses LSD's
+  /// factorisation; the creases are kept by their targets instead of anchors
+  /// (laplacianSurfaceOptimization() with a system). anchorFeatures = true anchors them,
+  /// with a factorisation of its own: same accuracy, about 10 ms slower.
   LsoOptions pass2 = pass2Defaults();
 
   static LsoOptions pass2Defaults()
   {
     LsoOptions o;
-    o.weight = LsdOptions{}.weight; // landmarks held as firmly as in LSD
+    o.weight = LsdOptions{}.weight;
+    o.anchorFeatures = false;
     return o;
   }
 };

@@ -21,6 +21,10 @@ public:
   vtkGetMacro(AnchorWeight, double);
   vtkSetMacro(FeatureAngle, double);
   vtkGetMacro(FeatureAngle, double);
+  /// Creases anchored (true, default) or kept by their targets (see LsoOptions).
+  vtkSetMacro(AnchorFeatures, bool);
+  vtkGetMacro(AnchorFeatures, bool);
+  vtkBooleanMacro(AnchorFeatures, bool);
   vtkSetMacro(ProjectToInput, bool);
   vtkGetMacro(ProjectToInput, bool);
   vtkBooleanMacro(ProjectToInput, bool);
@@ -44,6 +48,7 @@ private:
   int AnchorStride = 70;
   double AnchorWeight = tagmesh::LsoOptions{}.weight;
   double FeatureAngle = tagmesh::LsoOptions{}.featureAngle;
+  bool AnchorFeatures = tagmesh::LsoOptions{}.anchorFeatures;
   bool ProjectToInput = tagmesh::LsoOptions{}.projectToInput;
   int Target = static_cast<int>(tagmesh::LsoOptions{}.target);
   std::vector<tagmesh::SurfacePoint> Anchors;
