@@ -14,5 +14,7 @@ void addGenericModelCommand(CLI::App& app, const GlobalOptions& global);
 void addDemoCommand(CLI::App& app, const GlobalOptions& global);
 void addDeformCommand(CLI::App& app, const GlobalOptions& global);
 void addQualityCommand(CLI::App& app, const GlobalOptions& global);
+void addCompareCommand(CLI::App& app, const GlobalOptions& global);
+void addSegmentCommand(CLI::App& app, const GlobalOptions& global);
 
 } // namespace tagmesh::app

@@ -25,6 +25,8 @@ int main(int argc, char** argv)
   app.add_flag("-q,--quiet", global.quiet, "Print nothing but errors; no progress bar");
   tagmesh::app::addPhantomCommand(app, global);
   tagmesh::app::addGenericModelCommand(app, global);
+  tagmesh::app::addSegmentCommand(app, global);
+  tagmesh::app::addCompareCommand(app, global);
   tagmesh::app::addDeformCommand(app, global);
   tagmesh::app::addQualityCommand(app, global);
   tagmesh::app::addDemoCommand(app, global);

@@ -4,6 +4,7 @@
 #include "tagmesh/segmentation/Error.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -82,6 +83,8 @@ struct DicomFrame {
   SliceGeometry geometry;
   std::vector<std::uint16_t> pixels;
   std::string series;
+  std::string description;
+  int seriesNumber = 0;
 };
 
 DicomFrame readDicomFrame(const fs::path& file)
@@ -104,6 +107,8 @@ DicomFrame readDicomFrame(const fs::path& file)
   f.triggerTime = std::atof(tag(tags, "0018|1060").c_str());
   f.instance = std::atoi(tag(tags, "0020|0013").c_str());
   f.series = tag(tags, "0020|000e");
+  f.description = tag(tags, "0008|103e");
+  f.seriesNumber = std::atoi(tag(tags, "0020|0011").c_str());
   f.pixels = std::move(raw.pixels);
   return f;
 }
@@ -157,33 +162,22 @@ void writeDicomSeries(const SliceImage& image, const DicomIdentity& id, const fs
   }
 }
 
-SliceImage readDicomSeries(const fs::path& dir)
+namespace {
+
+// One slice through the cycle from frames of one series at one position.
+SliceImage assembleSlice(std::vector<DicomFrame> frames)
 {
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec))
-    throw Error(dir.string() + ": not a DICOM folder");
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.is_regular_file())
-      files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  std::vector<DicomFrame> frames;
-  for (const auto& f : files)
-    if (detail::isDicomFile(f.string()))
-      frames.push_back(readDicomFrame(f));
-  if (frames.empty())
-    throw Error(dir.string() + ": no DICOM images found");
   const DicomFrame& first = frames.front();
   for (const auto& f : frames) {
-    if (f.series != first.series)
-      throw Error(dir.string() + ": holds more than one series (" + first.series + ", " + f.series + ")");
     const SliceGeometry& a = first.geometry;
     const SliceGeometry& b = f.geometry;
     if (a.columns != b.columns || a.rows != b.rows)
-      throw Error(f.file.string() + ": image size differs from the rest of the series");
-    if ((a.origin - b.origin).norm() > 1e-3 || (a.rowDirection - b.rowDirection).norm() > 1e-4 ||
-        (a.columnDirection - b.columnDirection).norm() > 1e-4)
-      throw Error(f.file.string() + ": slice position or orientation differs from the rest of the series");
+      throw Error(f.file.string() + ": image size " + std::to_string(b.columns) + "x" + std::to_string(b.rows) +
+                  " differs from the rest of the series (" + std::to_string(a.columns) + "x" +
+                  std::to_string(a.rows) + ")");
+    if ((a.rowDirection - b.rowDirection).norm() > 1e-4 || (a.columnDirection - b.columnDirection).norm() > 1e-4 ||
+        std::abs(a.columnSpacing - b.columnSpacing) > 1e-6 || std::abs(a.rowSpacing - b.rowSpacing) > 1e-6)
+      throw Error(f.file.string() + ": slice orientation or spacing differs from the rest of the series");
   }
   std::stable_sort(frames.begin(), frames.end(), [](const DicomFrame& a, const DicomFrame& b) {
     return a.triggerTime != b.triggerTime ? a.triggerTime < b.triggerTime : a.instance < b.instance;
@@ -193,6 +187,84 @@ SliceImage readDicomSeries(const fs::path& dir)
   for (auto& f : frames) {
     out.triggerTimes.push_back(f.triggerTime);
     out.frames.push_back(std::move(f.pixels));
+  }
+  return out;
+}
+
+std::vector<DicomFrame> readDicomFrames(const fs::path& dir, bool recursive)
+{
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw Error(dir.string() + ": not a DICOM folder");
+  std::vector<fs::path> files;
+  if (recursive) {
+    for (const auto& e : fs::recursive_directory_iterator(dir, fs::directory_options::skip_permission_denied))
+      if (e.is_regular_file())
+        files.push_back(e.path());
+  } else {
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.is_regular_file())
+        files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  std::vector<DicomFrame> frames;
+  for (const auto& f : files)
+    if (detail::isDicomFile(f.string()))
+      frames.push_back(readDicomFrame(f));
+  if (frames.empty())
+    throw Error(dir.string() + ": no DICOM images found");
+  return frames;
+}
+
+} // namespace
+
+SliceImage readDicomSeries(const fs::path& dir)
+{
+  std::vector<DicomFrame> frames = readDicomFrames(dir, false);
+  const DicomFrame& first = frames.front();
+  for (const auto& f : frames) {
+    if (f.series != first.series)
+      throw Error(dir.string() + ": holds more than one series (" + first.series + ", " + f.series + ")");
+    if ((first.geometry.origin - f.geometry.origin).norm() > 1e-3)
+      throw Error(f.file.string() + ": slice position differs from the rest of the series");
+  }
+  return assembleSlice(std::move(frames));
+}
+
+std::vector<NamedSlice> readDicomFolder(const fs::path& dir)
+{
+  std::vector<DicomFrame> frames = readDicomFrames(dir, true);
+  // Group by series, then by slice position (a multi-slice cine series holds several).
+  struct Group {
+    std::string series, description;
+    int seriesNumber;
+    Eigen::Vector3d origin;
+    std::vector<DicomFrame> frames;
+  };
+  std::vector<Group> groups;
+  for (auto& f : frames) {
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& g) {
+      return g.series == f.series && (g.origin - f.geometry.origin).norm() <= 1e-3;
+    });
+    if (it == groups.end()) {
+      groups.push_back({f.series, f.description, f.seriesNumber, f.geometry.origin, {}});
+      it = groups.end() - 1;
+    }
+    it->frames.push_back(std::move(f));
+  }
+  std::stable_sort(groups.begin(), groups.end(), [](const Group& a, const Group& b) {
+    return a.seriesNumber != b.seriesNumber ? a.seriesNumber < b.seriesNumber : a.series < b.series;
+  });
+  std::vector<NamedSlice> out;
+  for (auto& g : groups) {
+    std::string name = g.description.empty() ? "S" + std::to_string(g.seriesNumber) : g.description;
+    for (char& c : name)
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_')
+        c = '_';
+    std::string unique = name;
+    for (int k = 2; std::any_of(out.begin(), out.end(), [&](const NamedSlice& s) { return s.name == unique; }); ++k)
+      unique = name + "_" + std::to_string(k);
+    out.push_back({unique, assembleSlice(std::move(g.frames))});
   }
   return out;
 }

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace tagmesh {
 
@@ -29,6 +30,17 @@ void writeDicomSeries(const SliceImage& image, const DicomIdentity& id, const st
 /// Reads every DICOM file in `dir` as one slice series, frames ordered by TriggerTime, then
 /// InstanceNumber. Throws Error for no images, mixed series or sizes, missing geometry.
 SliceImage readDicomSeries(const std::filesystem::path& dir);
+
+struct NamedSlice {
+  std::string name; ///< SeriesDescription (made file-name safe and unique), else "S<SeriesNumber>"
+  SliceImage image;
+};
+
+/// Reads every DICOM file under `dir` (recursively) and groups them into slices by
+/// SeriesInstanceUID and ImagePositionPatient; frames ordered by TriggerTime, then
+/// InstanceNumber; slices in SeriesNumber order. Throws Error for no images, mixed sizes
+/// within a series or missing geometry, naming the file.
+std::vector<NamedSlice> readDicomFolder(const std::filesystem::path& dir);
 
 /// Writes a 2D+t image (x, y, 1 slice, t) as NIfTI (.nii, .nii.gz) or MetaImage (.mha);
 /// the time axis has spacing = frame interval and origin = first trigger time (ms).

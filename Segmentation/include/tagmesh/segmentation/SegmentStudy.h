@@ -1,0 +1,57 @@
+#pragma once
+// The segmentation stage over a whole study: per slice, the tag families (prescribed or
+// estimated), a de-tagged image and Gabor responses per frame, LV contours from end-diastole
+// through the cycle (each frame seeded by the previous one), and material markers tracked
+// from end-diastole. Output in the stage tables' types (patient LPS mm and pixels).
+#include "tagmesh/segmentation/ContourTable.h"
+#include "tagmesh/segmentation/GaborFilterBank.h"
+#include "tagmesh/segmentation/MarkerTable.h"
+#include "tagmesh/segmentation/ShortAxisBoundary.h"
+#include "tagmesh/segmentation/Study.h"
+#include "tagmesh/segmentation/TagSpectrum.h"
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tagmesh {
+
+struct SegmentationOptions {
+  GaborBankOptions gabor;
+  TagSpectrumOptions spectrum;
+  ShortAxisBoundaryOptions boundary;
+  double notchWidth = 0.3;                 ///< tag suppression, fraction of the tag frequency
+  std::optional<Eigen::Vector3d> seed;     ///< a point in the LV cavity (patient mm); default automatic
+  bool markers = true;
+  double minWallRatio = 0.75;              ///< a slice whose wall is darker than this fraction of the
+                                           ///< study's median wall shows no myocardium (above the base)
+};
+
+struct SliceSegmentationReport {
+  std::string name;
+  SliceRole role = SliceRole::SA;
+  std::vector<TagFamily> families;       ///< pixel units
+  bool familiesEstimated = false;
+  std::vector<double> peakRatios;        ///< spectrum peak strengths when estimated
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero(); ///< LV centre at end-diastole, pixels
+  int framesWithContours = 0;
+  int markersAtEndDiastole = 0;
+};
+
+struct StudySegmentation {
+  std::vector<ContourPoint> contours;
+  std::vector<MarkerPoint> markers;
+  std::vector<SliceSegmentationReport> slices;
+  int endDiastolicFrame = 0;
+  int endSystolicFrame = 0;
+};
+
+/// `progress(fraction, what)` is called as slices and frames finish.
+StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& options = {},
+                               const std::function<void(double, const std::string&)>& progress = {});
+
+/// Tag families of a slice in pixel units from its prescription (mm, degrees), or empty.
+std::vector<TagFamily> prescribedTagFamilies(const StudyImage& slice);
+
+} // namespace tagmesh

@@ -1,0 +1,40 @@
+#pragma once
+// Endo- and epicardial contours of one short-axis slice frame by dynamic programming on rays
+// from the LV centre (the de-tagged image, pixel units). The endocardium is the bright-to-dark
+// edge around the blood pool, the epicardium the strongest edge of either sign beyond it, with
+// the wall thickness kept smooth around the ventricle (shape coupling). When the previous
+// frame's contours are given, the search stays in a band around them (temporal consistency).
+#include "tagmesh/segmentation/Contour2D.h"
+#include "tagmesh/segmentation/FloatImage.h"
+
+namespace tagmesh {
+
+struct ShortAxisBoundaryOptions {
+  int rays = 96;
+  double radialStep = 0.25;   ///< pixels between samples along a ray
+  double maxRadiusMm = 50.0;  ///< search limit from the centre
+  double minWallMm = 3.0;     ///< wall thickness limits
+  double maxWallMm = 20.0;
+  double smoothingSigma = 1.0; ///< pixels, Gaussian before taking gradients
+  double thicknessWeight = 2.0; ///< pull towards the median wall thickness (shape coupling)
+  double bandMm = 4.0;         ///< with a previous frame: search within this distance of it
+};
+
+struct ShortAxisBoundary {
+  Contour2D endo;          ///< empty when the slice shows no blood pool (apex)
+  Contour2D epi;
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero(); ///< ray origin, pixels
+  double bloodLevel = 0;   ///< median intensity near the centre
+  double wallLevel = 0;    ///< median intensity between the contours
+  double threshold = 0;    ///< blood / tissue threshold (Otsu around the centre)
+};
+
+/// `pixelMm`: in-plane pixel size. Throws Error when the centre lies outside the image.
+ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vector2d& centre, double pixelMm,
+                                    const ShortAxisBoundaryOptions& options = {},
+                                    const ShortAxisBoundary* previous = nullptr);
+
+/// Otsu threshold of the pixels of `image` within `radius` pixels of `centre`.
+double otsuThreshold(const FloatImage& image, const Eigen::Vector2d& centre, double radius);
+
+} // namespace tagmesh

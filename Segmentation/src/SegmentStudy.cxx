@@ -1,0 +1,153 @@
+#include "tagmesh/segmentation/SegmentStudy.h"
+
+#include "tagmesh/segmentation/Error.h"
+#include "tagmesh/segmentation/FloatImage.h"
+#include "tagmesh/segmentation/LVCentre.h"
+#include "tagmesh/segmentation/TagSuppression.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tagmesh {
+namespace {
+
+double pixelSize(const SliceGeometry& g) { return std::sqrt(g.columnSpacing * g.rowSpacing); }
+
+void appendContour(std::vector<ContourPoint>& out, const StudyImage& s, int frame, const char* label, const Contour2D& c)
+{
+  for (std::size_t i = 0; i < c.points.size(); ++i) {
+    ContourPoint p;
+    p.slice = s.name;
+    p.frame = frame;
+    p.label = label;
+    p.index = static_cast<int>(i);
+    p.u = c.points[i].x();
+    p.v = c.points[i].y();
+    p.x = s.image.geometry.toPatient(p.u, p.v);
+    out.push_back(p);
+  }
+}
+
+double median(std::vector<double> v)
+{
+  if (v.empty())
+    return 0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+// Frames in the order they are segmented: end-diastole first, then on through the cycle.
+std::vector<int> frameOrder(int ed, int n)
+{
+  std::vector<int> order;
+  for (int k = 0; k < n; ++k)
+    order.push_back((ed + k) % n);
+  return order;
+}
+
+} // namespace
+
+std::vector<TagFamily> prescribedTagFamilies(const StudyImage& s)
+{
+  std::vector<TagFamily> out;
+  if (!(s.tagSpacingMm > 0))
+    return out;
+  for (double a : s.tagAnglesDeg)
+    out.push_back({s.tagSpacingMm / pixelSize(s.image.geometry), a});
+  return out;
+}
+
+StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
+                               const std::function<void(double, const std::string&)>& progress)
+{
+  StudySegmentation out;
+  const int frames = study.frameCount();
+  if (frames < 1)
+    throw Error(study.source.string() + ": the study has no frames");
+  out.endDiastolicFrame = study.endDiastolicFrame;
+  out.endSystolicFrame = study.endSystolicFrame();
+  const std::size_t S = study.slices.size();
+  std::vector<std::vector<FloatImage>> detagged(S);
+  double work = 0;
+  const double totalWork = 2.0 * S * frames;
+  auto step = [&](const std::string& what) {
+    work += 1;
+    if (progress)
+      progress(work / totalWork, what);
+  };
+
+  // Tag families and de-tagged frames.
+  for (std::size_t s = 0; s < S; ++s) {
+    const StudyImage& sl = study.slices[s];
+    SliceSegmentationReport rep;
+    rep.name = sl.name;
+    rep.role = sl.role;
+    rep.families = prescribedTagFamilies(sl);
+    if (rep.families.empty()) {
+      const TagSpectrumEstimate est = estimateTagFamilies(frameImage(sl.image, study.endDiastolicFrame), o.spectrum);
+      rep.families = est.families;
+      rep.peakRatios = est.peakRatios;
+      rep.familiesEstimated = true;
+    }
+    for (int f = 0; f < frames; ++f) {
+      detagged[s].push_back(suppressTags(frameImage(sl.image, f), rep.families, o.notchWidth));
+      step(sl.name + " tags");
+    }
+    out.slices.push_back(rep);
+  }
+
+  // LV centres on the short-axis slices at end-diastole.
+  std::vector<std::size_t> sa;
+  std::vector<std::vector<BloodPoolCandidate>> candidates;
+  std::vector<SliceGeometry> geometry;
+  std::vector<std::string> names;
+  for (std::size_t s = 0; s < S; ++s)
+    if (study.slices[s].role == SliceRole::SA) {
+      sa.push_back(s);
+      const SliceGeometry& g = study.slices[s].image.geometry;
+      geometry.push_back(g);
+      names.push_back(study.slices[s].name);
+      if (o.seed) {
+        const Eigen::Vector3d p = g.toPixel(*o.seed);
+        if (!detagged[s][0].inside(p.x(), p.y()))
+          throw Error(study.slices[s].name + ": the seed point projects outside the image");
+        candidates.push_back({BloodPoolCandidate{p.head<2>(), 0, 1, 1, 1}});
+      } else
+        candidates.push_back(bloodPoolCandidates(detagged[s][study.endDiastolicFrame], pixelSize(g)));
+    }
+  const std::vector<Eigen::Vector2d> centres = chooseLVCentres(candidates, geometry, names);
+
+  // Contours through the cycle, each frame seeded by the previous one.
+  std::vector<std::vector<ShortAxisBoundary>> bounds(sa.size(), std::vector<ShortAxisBoundary>(frames));
+  for (std::size_t i = 0; i < sa.size(); ++i) {
+    const std::size_t s = sa[i];
+    const double px = pixelSize(study.slices[s].image.geometry);
+    out.slices[s].centre = centres[i];
+    const ShortAxisBoundary* previous = nullptr;
+    for (int f : frameOrder(study.endDiastolicFrame, frames)) {
+      const Eigen::Vector2d c =
+          previous && !previous->endo.empty() ? contourCentroid(previous->endo) : (previous ? previous->centre : centres[i]);
+      bounds[i][f] = shortAxisBoundary(detagged[s][f], c, px, o.boundary, previous);
+      previous = &bounds[i][f];
+      step(study.slices[s].name + " contours");
+    }
+  }
+  // A slice above the base shows a darker ring (no myocardium): compare with the others.
+  for (int f = 0; f < frames; ++f) {
+    std::vector<double> levels;
+    for (std::size_t i = 0; i < sa.size(); ++i)
+      levels.push_back(bounds[i][f].wallLevel / std::max(1e-9, bounds[i][f].bloodLevel));
+    const double typical = median(levels);
+    for (std::size_t i = 0; i < sa.size(); ++i) {
+      if (sa.size() >= 3 && levels[i] < o.minWallRatio * typical)
+        continue;
+      const StudyImage& sl = study.slices[sa[i]];
+      appendContour(out.contours, sl, f, "endo", bounds[i][f].endo);
+      appendContour(out.contours, sl, f, "epi", bounds[i][f].epi);
+      ++out.slices[sa[i]].framesWithContours;
+    }
+  }
+  return out;
+}
+
+} // namespace tagmesh

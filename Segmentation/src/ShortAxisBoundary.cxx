@@ -1,0 +1,182 @@
+#include "tagmesh/segmentation/ShortAxisBoundary.h"
+
+#include "Fourier.h"
+#include "tagmesh/segmentation/Error.h"
+#include "tagmesh/segmentation/PolarPath.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace tagmesh {
+namespace {
+
+double median(std::vector<double> v)
+{
+  if (v.empty())
+    return 0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+constexpr double kFar = 1e6; // cost of a forbidden sample
+
+} // namespace
+
+double otsuThreshold(const FloatImage& image, const Eigen::Vector2d& c, double radius)
+{
+  std::vector<double> v;
+  for (int y = std::max(0, int(c.y() - radius)); y <= std::min(image.rows - 1, int(c.y() + radius)); ++y)
+    for (int x = std::max(0, int(c.x() - radius)); x <= std::min(image.columns - 1, int(c.x() + radius)); ++x)
+      if ((Eigen::Vector2d(x, y) - c).squaredNorm() <= radius * radius)
+        v.push_back(image.at(x, y));
+  if (v.size() < 2)
+    return v.empty() ? 0.0 : v.front();
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  const double a = *lo, b = *hi;
+  if (b <= a)
+    return a;
+  constexpr int bins = 256;
+  std::vector<double> hist(bins, 0);
+  for (double x : v)
+    hist[std::min(bins - 1, static_cast<int>((x - a) / (b - a) * bins))] += 1;
+  double total = 0, sumAll = 0;
+  for (int i = 0; i < bins; ++i) {
+    total += hist[i];
+    sumAll += i * hist[i];
+  }
+  double w0 = 0, sum0 = 0, best = -1;
+  int arg = bins / 2;
+  for (int i = 0; i < bins - 1; ++i) {
+    w0 += hist[i];
+    sum0 += i * hist[i];
+    const double w1 = total - w0;
+    if (w0 == 0 || w1 == 0)
+      continue;
+    const double m0 = sum0 / w0, m1 = (sumAll - sum0) / w1;
+    const double between = w0 * w1 * (m0 - m1) * (m0 - m1);
+    if (between > best) {
+      best = between;
+      arg = i;
+    }
+  }
+  return a + (arg + 1.0) * (b - a) / bins;
+}
+
+ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vector2d& centre, double pixelMm,
+                                    const ShortAxisBoundaryOptions& o, const ShortAxisBoundary* previous)
+{
+  if (!detagged.inside(centre.x(), centre.y()))
+    throw Error("short-axis boundary: LV centre (" + std::to_string(centre.x()) + ", " + std::to_string(centre.y()) +
+                ") lies outside the image");
+  if (!(pixelMm > 0) || o.rays < 8 || !(o.radialStep > 0))
+    throw Error("short-axis boundary: invalid options");
+  FloatImage img = detagged;
+  if (o.smoothingSigma > 0) {
+    cv::Mat m = detail::toMat(detagged), s;
+    cv::GaussianBlur(m, s, cv::Size(0, 0), o.smoothingSigma);
+    img = detail::toFloatImage(s);
+  }
+  ShortAxisBoundary out;
+  out.centre = centre;
+  const double dr = o.radialStep;
+  const int N = static_cast<int>(o.maxRadiusMm / pixelMm / dr);
+  const int K = o.rays;
+  std::vector<Eigen::Vector2d> dirs(K);
+  for (int k = 0; k < K; ++k) {
+    const double a = 2 * M_PI * k / K;
+    dirs[k] = {std::cos(a), std::sin(a)};
+  }
+  // Profiles and radial gradients; samples off the image are forbidden.
+  std::vector<std::vector<double>> I(K, std::vector<double>(N)), G(K, std::vector<double>(N, 0));
+  std::vector<int> last(K, N - 1);
+  for (int k = 0; k < K; ++k) {
+    for (int n = 0; n < N; ++n) {
+      const Eigen::Vector2d p = centre + n * dr * dirs[k];
+      if (!img.inside(p.x(), p.y())) {
+        last[k] = std::min(last[k], std::max(0, n - 1));
+        I[k][n] = I[k][std::max(0, n - 1)];
+      } else
+        I[k][n] = img.sample(p.x(), p.y());
+    }
+    for (int n = 1; n + 1 < N; ++n)
+      G[k][n] = (I[k][n + 1] - I[k][n - 1]) / (2 * dr);
+  }
+  std::vector<double> core;
+  for (int k = 0; k < K; ++k)
+    for (int n = 0; n * dr <= 2.0 && n < N; ++n)
+      core.push_back(I[k][n]);
+  out.bloodLevel = median(core);
+  out.threshold = otsuThreshold(img, centre, std::min<double>(N * dr, 35.0 / pixelMm));
+  const double contrast = std::max(1e-9, std::abs(out.bloodLevel - out.threshold));
+  const double gScale = contrast; // a full blood/tissue step over about two pixels
+  const int maxJump = std::max(1, static_cast<int>(std::ceil(1.0 / dr)));
+  const double stepCost = 0.02;
+  const double band = o.bandMm / pixelMm;
+  auto priorRadius = [&](const Contour2D& c, int k) {
+    return c.empty() ? -1.0 : rayContourDistance(c, centre, dirs[k]);
+  };
+
+  // Endocardium: falling edge with blood inside.
+  std::vector<int> endoPath(K, 0);
+  const bool hasPool = out.bloodLevel > out.threshold && (!previous || !previous->endo.empty());
+  if (hasPool) {
+    std::vector<std::vector<double>> C(K, std::vector<double>(N, kFar));
+    for (int k = 0; k < K; ++k) {
+      const double prior = previous ? priorRadius(previous->endo, k) : -1.0;
+      int tissue = 0;
+      for (int n = 0; n <= last[k]; ++n) {
+        const double r = n * dr;
+        if (n > 0 && I[k][n - 1] < out.threshold)
+          ++tissue;
+        if (r < 1.5 || (prior > 0 && std::abs(r - prior) > band))
+          continue;
+        C[k][n] = G[k][n] / gScale + 0.5 * tissue * dr;
+      }
+    }
+    endoPath = minimalPolarPath(C, maxJump, stepCost, true);
+    for (int k = 0; k < K; ++k)
+      out.endo.points.push_back(centre + endoPath[k] * dr * dirs[k]);
+  }
+  // Epicardium: an edge of either sign (lung and mediastinum are darker, RV blood and fat
+  // brighter) between the wall thickness limits beyond the endocardium.
+  const int tMin = static_cast<int>(o.minWallMm / pixelMm / dr), tMax = static_cast<int>(o.maxWallMm / pixelMm / dr);
+  const int t0 = hasPool ? tMin : static_cast<int>(1.5 / dr);
+  // Two passes: the second pulls each ray's thickness towards the first pass's median
+  // thickness (myocardium is about as thick all round), against weak edges of neighbours.
+  std::vector<int> wall;
+  double typicalThickness = -1;
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<std::vector<double>> C(K, std::vector<double>(tMax + 1, kFar));
+    for (int k = 0; k < K; ++k) {
+      const int n0 = hasPool ? endoPath[k] : 0;
+      const double prior = previous ? priorRadius(previous->epi, k) : -1.0;
+      for (int t = t0; t <= tMax && n0 + t <= last[k]; ++t) {
+        const int n = n0 + t;
+        if (prior > 0 && std::abs(n * dr - prior) > band)
+          continue;
+        double c = -std::abs(G[k][n]) / gScale;
+        if (typicalThickness > 0) {
+          const double d = (t - typicalThickness) / typicalThickness;
+          c += o.thicknessWeight * d * d;
+        }
+        C[k][t] = c;
+      }
+    }
+    wall = minimalPolarPath(C, std::max(1, maxJump / 2), 4 * stepCost, true);
+    std::vector<double> th(wall.begin(), wall.end());
+    typicalThickness = std::max(1.0, median(th));
+  }
+  std::vector<double> wallSamples;
+  for (int k = 0; k < K; ++k) {
+    const int n0 = hasPool ? endoPath[k] : 0;
+    out.epi.points.push_back(centre + (n0 + wall[k]) * dr * dirs[k]);
+    for (int t = wall[k] / 4; t < 3 * wall[k] / 4; ++t)
+      wallSamples.push_back(I[k][n0 + t]);
+  }
+  out.wallLevel = median(wallSamples);
+  return out;
+}
+
+} // namespace tagmesh
