@@ -3,6 +3,7 @@
 #include "tagmesh/segmentation/Error.h"
 #include "tagmesh/segmentation/FloatImage.h"
 #include "tagmesh/segmentation/LVCentre.h"
+#include "tagmesh/segmentation/MarkerTracking.h"
 #include "tagmesh/segmentation/TagSuppression.h"
 
 #include <algorithm>
@@ -69,7 +70,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
   const std::size_t S = study.slices.size();
   std::vector<std::vector<FloatImage>> detagged(S);
   double work = 0;
-  const double totalWork = 2.0 * S * frames;
+  const double totalWork = (o.markers ? 3.0 : 2.0) * S * frames;
   auto step = [&](const std::string& what) {
     work += 1;
     if (progress)
@@ -133,13 +134,15 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     }
   }
   // A slice above the base shows a darker ring (no myocardium): compare with the others.
+  std::vector<std::vector<bool>> keep(sa.size(), std::vector<bool>(frames, true));
   for (int f = 0; f < frames; ++f) {
     std::vector<double> levels;
     for (std::size_t i = 0; i < sa.size(); ++i)
       levels.push_back(bounds[i][f].wallLevel / std::max(1e-9, bounds[i][f].bloodLevel));
     const double typical = median(levels);
     for (std::size_t i = 0; i < sa.size(); ++i) {
-      if (sa.size() >= 3 && levels[i] < o.minWallRatio * typical)
+      keep[i][f] = !(sa.size() >= 3 && levels[i] < o.minWallRatio * typical);
+      if (!keep[i][f])
         continue;
       const StudyImage& sl = study.slices[sa[i]];
       appendContour(out.contours, sl, f, "endo", bounds[i][f].endo);
@@ -147,6 +150,84 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       ++out.slices[sa[i]].framesWithContours;
     }
   }
+  // Markers: found at end-diastole (tags straight as applied), then tracked.
+  for (std::size_t i = 0; i < sa.size() && o.markers; ++i) {
+    const std::size_t s = sa[i];
+    const StudyImage& sl = study.slices[s];
+    const std::vector<TagFamily>& fam = out.slices[s].families;
+    if (fam.empty())
+      continue;
+    double minSpacing = fam.front().spacing;
+    for (const auto& f : fam)
+      minSpacing = std::min(minSpacing, f.spacing);
+    const double maxMove = 0.5 * minSpacing;
+    std::vector<TrackedMarker> tracked;
+    bool first = true;
+    for (int f : frameOrder(study.endDiastolicFrame, frames)) {
+      if (!keep[i][f]) {
+        for (auto& m : tracked)
+          m.alive = false;
+        first = false;
+        continue;
+      }
+      const auto responses = gaborTagResponses(frameImage(sl.image, f), fam, o.gabor);
+      const Contour2D& endo = bounds[i][f].endo;
+      const Contour2D& epi = bounds[i][f].epi;
+      if (first) {
+        first = false;
+        const Eigen::Vector2d ref = endo.empty() ? bounds[i][f].centre : contourCentroid(endo);
+        if (fam.size() >= 2)
+          for (const Eigen::Vector2d& p : detectTagCrossings(responses[0], responses[1], endo, epi)) {
+            TrackedMarker m;
+            m.kind = "grid";
+            m.i = tagLineIndex(fam[0], ref, p);
+            m.j = tagLineIndex(fam[1], ref, p);
+            m.id = (s + 1) * 100000L + (m.i + 50) * 100L + (m.j + 50);
+            m.p = p;
+            tracked.push_back(m);
+          }
+        for (int family = 0; family < static_cast<int>(std::min<std::size_t>(2, fam.size())); ++family)
+          for (const char* kind : {"endo", "epi"})
+            for (const ContourTagPoint& c : contourTagCrossings(responses[family], kind[1] == 'n' ? endo : epi)) {
+              TrackedMarker m;
+              m.kind = kind;
+              m.family = family;
+              const int line = tagLineIndex(fam[family], ref, c.p);
+              m.i = family == 0 ? line : kNoLine;
+              m.j = family == 1 ? line : kNoLine;
+              m.id = (s + 1) * 100000L + (kind[1] == 'n' ? 10000L : 20000L) + 1000L * family + (line + 500);
+              m.p = c.p;
+              tracked.push_back(m);
+            }
+        out.slices[s].markersAtEndDiastole = static_cast<int>(tracked.size());
+      } else {
+        if (fam.size() >= 2)
+          trackGridMarkers(tracked, responses[0], responses[1], endo, epi, maxMove);
+        for (int family = 0; family < static_cast<int>(std::min<std::size_t>(2, fam.size())); ++family)
+          for (const char* kind : {"endo", "epi"})
+            trackContourMarkers(tracked, contourTagCrossings(responses[family], kind[1] == 'n' ? endo : epi), kind,
+                                family, maxMove);
+      }
+      for (const auto& m : tracked)
+        if (m.alive) {
+          MarkerPoint p;
+          p.id = m.id;
+          p.slice = sl.name;
+          p.frame = f;
+          p.i = m.i;
+          p.j = m.j;
+          p.kind = m.kind;
+          p.u = m.p.x();
+          p.v = m.p.y();
+          p.x = sl.image.geometry.toPatient(p.u, p.v);
+          out.markers.push_back(p);
+        }
+      step(sl.name + " markers");
+    }
+  }
+  std::stable_sort(out.markers.begin(), out.markers.end(), [](const MarkerPoint& a, const MarkerPoint& b) {
+    return a.frame != b.frame ? a.frame < b.frame : a.id < b.id;
+  });
   return out;
 }
 

@@ -17,6 +17,9 @@
 
 namespace tagmesh {
 
+/// Tag-line index of the family a contour marker's line does not belong to (docs/formats.md).
+constexpr int kNoLine = -100;
+
 struct SegmentationOptions {
   GaborBankOptions gabor;
   TagSpectrumOptions spectrum;

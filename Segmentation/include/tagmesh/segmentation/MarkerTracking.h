@@ -1,0 +1,36 @@
+#pragma once
+// Material markers followed from frame to frame. A tag crossing keeps its tag-line indices,
+// so in the next frame it is the crossing Newton reaches from its last position (the phase
+// of a tag line is carried by the tissue); a tag line meeting a contour is the crossing of
+// the same line with the new contour nearest its last position. A marker that cannot be
+// followed (no convergence, a jump, out of the myocardium) is dropped for good, never
+// re-assigned to another line.
+#include "tagmesh/segmentation/TagCrossings.h"
+
+#include <string>
+#include <vector>
+
+namespace tagmesh {
+
+struct TrackedMarker {
+  long id = 0;
+  int i = 0, j = 0;          ///< tag-line indices (see docs/formats.md for contour markers)
+  std::string kind;          ///< "grid", "endo", "epi"
+  int family = -1;           ///< for contour markers: the family of the line
+  Eigen::Vector2d p = Eigen::Vector2d::Zero();
+  bool alive = true;
+};
+
+/// Tag-line index of point p for a family whose line through `reference` is line 0
+/// (valid at end-diastole, where tags are straight as applied).
+int tagLineIndex(const TagFamily& family, const Eigen::Vector2d& reference, const Eigen::Vector2d& p);
+
+/// Advances the live grid markers to the frame of `a`/`b` (contours of that frame).
+void trackGridMarkers(std::vector<TrackedMarker>& markers, const TagFamilyResponse& a, const TagFamilyResponse& b,
+                      const Contour2D& endo, const Contour2D& epi, double maxMove);
+
+/// Advances the live contour markers of `kind` and `family` to the given crossings.
+void trackContourMarkers(std::vector<TrackedMarker>& markers, const std::vector<ContourTagPoint>& crossings,
+                         const std::string& kind, int family, double maxMove);
+
+} // namespace tagmesh

@@ -1,0 +1,43 @@
+#pragma once
+// Tag intersections at sub-pixel precision from the Gabor phase (in the manner of harmonic
+// phase analysis): a crossing of two families' centre lines is where both phases equal pi,
+// found by Newton's method on the bilinearly interpolated complex responses, with the
+// selected filters' wave vectors (2 pi k) as the Jacobian. Tag lines meeting a contour are
+// the phase-pi crossings along the contour.
+#include "tagmesh/segmentation/Contour2D.h"
+#include "tagmesh/segmentation/GaborFilterBank.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace tagmesh {
+
+/// Phase of a family's response at (u, v), radians in (-pi, pi].
+double responsePhase(const TagFamilyResponse& r, const Eigen::Vector2d& p);
+/// Magnitude of a family's response at (u, v).
+double responseMagnitude(const TagFamilyResponse& r, const Eigen::Vector2d& p);
+
+/// Moves `p` to the nearest crossing of a tag line of `a` with one of `b`. Returns false when
+/// Newton does not converge within `iterations` (residual above 0.01 rad) or leaves the image.
+bool refineTagCrossing(const TagFamilyResponse& a, const TagFamilyResponse& b, Eigen::Vector2d& p, int iterations = 12);
+
+/// True when p lies inside `epi` and outside `endo` (an empty endo counts as nothing).
+bool insideMyocardium(const Contour2D& endo, const Contour2D& epi, const Eigen::Vector2d& p);
+
+/// Every crossing inside the myocardium, from Newton started on each myocardial pixel, with
+/// duplicates (closer than a third of the tag spacing) merged. Crossings where either
+/// family's magnitude is below `minMagnitudeFraction` of its myocardial median are dropped.
+std::vector<Eigen::Vector2d> detectTagCrossings(const TagFamilyResponse& a, const TagFamilyResponse& b,
+                                                const Contour2D& endo, const Contour2D& epi,
+                                                double minMagnitudeFraction = 0.3);
+
+struct ContourTagPoint {
+  Eigen::Vector2d p = Eigen::Vector2d::Zero();
+  double position = 0; ///< index along the contour (fractional)
+};
+
+/// Points where tag lines of `family` (phase pi) cross the contour.
+std::vector<ContourTagPoint> contourTagCrossings(const TagFamilyResponse& family, const Contour2D& contour);
+
+} // namespace tagmesh

@@ -1,0 +1,80 @@
+#include "tagmesh/segmentation/MarkerTracking.h"
+
+#include <cmath>
+
+namespace tagmesh {
+
+int tagLineIndex(const TagFamily& f, const Eigen::Vector2d& reference, const Eigen::Vector2d& p)
+{
+  double ku, kv;
+  waveVector(f, ku, kv);
+  return static_cast<int>(std::lround(ku * (p.x() - reference.x()) + kv * (p.y() - reference.y())));
+}
+
+void trackGridMarkers(std::vector<TrackedMarker>& markers, const TagFamilyResponse& a, const TagFamilyResponse& b,
+                      const Contour2D& endo, const Contour2D& epi, double maxMove)
+{
+  std::vector<Eigen::Vector2d> next(markers.size());
+  for (std::size_t m = 0; m < markers.size(); ++m) {
+    TrackedMarker& k = markers[m];
+    if (!k.alive || k.kind != "grid")
+      continue;
+    Eigen::Vector2d p = k.p;
+    if (!refineTagCrossing(a, b, p) || (p - k.p).norm() > maxMove || !insideMyocardium(endo, epi, p)) {
+      k.alive = false;
+      continue;
+    }
+    next[m] = p;
+  }
+  // Two markers on one crossing: the one that moved less keeps it.
+  for (std::size_t m = 0; m < markers.size(); ++m)
+    for (std::size_t n = m + 1; n < markers.size(); ++n) {
+      TrackedMarker &x = markers[m], &y = markers[n];
+      if (x.alive && y.alive && x.kind == "grid" && y.kind == "grid" && (next[m] - next[n]).norm() < 0.5) {
+        const bool xStays = (next[m] - x.p).norm() <= (next[n] - y.p).norm();
+        (xStays ? y : x).alive = false;
+      }
+    }
+  for (std::size_t m = 0; m < markers.size(); ++m)
+    if (markers[m].alive && markers[m].kind == "grid")
+      markers[m].p = next[m];
+}
+
+void trackContourMarkers(std::vector<TrackedMarker>& markers, const std::vector<ContourTagPoint>& crossings,
+                         const std::string& kind, int family, double maxMove)
+{
+  std::vector<int> owner(crossings.size(), -1);
+  std::vector<double> dist(crossings.size(), 1e300);
+  for (std::size_t m = 0; m < markers.size(); ++m) {
+    TrackedMarker& k = markers[m];
+    if (!k.alive || k.kind != kind || k.family != family)
+      continue;
+    int best = -1;
+    double bestD = maxMove;
+    for (std::size_t c = 0; c < crossings.size(); ++c) {
+      const double d = (crossings[c].p - k.p).norm();
+      if (d <= bestD) {
+        bestD = d;
+        best = static_cast<int>(c);
+      }
+    }
+    if (best < 0) {
+      k.alive = false;
+      continue;
+    }
+    if (owner[best] >= 0) { // shared: the nearer marker keeps it
+      if (bestD >= dist[best]) {
+        k.alive = false;
+        continue;
+      }
+      markers[owner[best]].alive = false;
+    }
+    owner[best] = static_cast<int>(m);
+    dist[best] = bestD;
+  }
+  for (std::size_t c = 0; c < crossings.size(); ++c)
+    if (owner[c] >= 0)
+      markers[owner[c]].p = crossings[c].p;
+}
+
+} // namespace tagmesh
