@@ -19,11 +19,14 @@ void trackGridMarkers(std::vector<TrackedMarker>& markers, const TagFamilyRespon
     TrackedMarker& k = markers[m];
     if (!k.alive || k.kind != "grid")
       continue;
-    Eigen::Vector2d p = k.p;
-    if (!refineTagCrossing(a, b, p) || (p - k.p).norm() > maxMove || !insideMyocardium(endo, epi, p)) {
+    const Eigen::Vector2d predicted = k.p + k.velocity;
+    Eigen::Vector2d p = predicted;
+    const bool conv = refineTagCrossing(a, b, p);
+    if (!conv || (p - predicted).norm() > maxMove) {
       k.alive = false;
       continue;
     }
+    k.visible = insideMyocardium(endo, epi, p);
     next[m] = p;
   }
   // Two markers on one crossing: the one that moved less keeps it.
@@ -36,8 +39,10 @@ void trackGridMarkers(std::vector<TrackedMarker>& markers, const TagFamilyRespon
       }
     }
   for (std::size_t m = 0; m < markers.size(); ++m)
-    if (markers[m].alive && markers[m].kind == "grid")
+    if (markers[m].alive && markers[m].kind == "grid") {
+      markers[m].velocity = next[m] - markers[m].p;
       markers[m].p = next[m];
+    }
 }
 
 void trackContourMarkers(std::vector<TrackedMarker>& markers, const std::vector<ContourTagPoint>& crossings,

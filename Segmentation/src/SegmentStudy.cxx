@@ -37,6 +37,20 @@ double median(std::vector<double> v)
   return v[v.size() / 2];
 }
 
+// The image divided by its de-tagged version: the tag modulation alone, so that edges of the
+// anatomy (bright blood against the wall) do not pull the Gabor phase near the boundaries.
+FloatImage tagModulation(const FloatImage& image, const FloatImage& detagged)
+{
+  float top = 0;
+  for (float x : detagged.data)
+    top = std::max(top, x);
+  const float floor = 0.05f * top;
+  FloatImage out = image;
+  for (std::size_t k = 0; k < out.data.size(); ++k)
+    out.data[k] = image.data[k] / std::max(detagged.data[k], floor);
+  return out;
+}
+
 // Frames in the order they are segmented: end-diastole first, then on through the cycle.
 std::vector<int> frameOrder(int ed, int n)
 {
@@ -170,7 +184,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
         first = false;
         continue;
       }
-      const auto responses = gaborTagResponses(frameImage(sl.image, f), fam, o.gabor);
+      const auto responses = gaborTagResponses(tagModulation(frameImage(sl.image, f), detagged[s][f]), fam, o.gabor);
       const Contour2D& endo = bounds[i][f].endo;
       const Contour2D& epi = bounds[i][f].epi;
       if (first) {
@@ -208,8 +222,24 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
             trackContourMarkers(tracked, contourTagCrossings(responses[family], kind[1] == 'n' ? endo : epi), kind,
                                 family, maxMove);
       }
+      // Placement with a narrower window: less averaging over the strain around the crossing.
+      std::vector<Eigen::Vector2d> placed;
       for (const auto& m : tracked)
-        if (m.alive) {
+        placed.push_back(m.p);
+      if (o.localisationSigmaFactor > 0 && fam.size() >= 2) {
+        GaborBankOptions narrow = o.gabor;
+        narrow.sigmaFactor = o.localisationSigmaFactor;
+        narrow.spacingSteps = narrow.angleSteps = 3;
+        const auto fine = gaborTagResponses(tagModulation(frameImage(sl.image, f), detagged[s][f]), fam, narrow);
+        for (std::size_t k = 0; k < tracked.size(); ++k) {
+          Eigen::Vector2d p = tracked[k].p;
+          if (tracked[k].alive && tracked[k].kind == "grid" && refineTagCrossing(fine[0], fine[1], p) &&
+              (p - tracked[k].p).norm() < 1.0)
+            placed[k] = p;
+        }
+      }
+      for (std::size_t k = 0; k < tracked.size(); ++k)
+        if (const TrackedMarker& m = tracked[k]; m.alive && m.visible) {
           MarkerPoint p;
           p.id = m.id;
           p.slice = sl.name;
@@ -217,8 +247,8 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
           p.i = m.i;
           p.j = m.j;
           p.kind = m.kind;
-          p.u = m.p.x();
-          p.v = m.p.y();
+          p.u = placed[k].x();
+          p.v = placed[k].y();
           p.x = sl.image.geometry.toPatient(p.u, p.v);
           out.markers.push_back(p);
         }

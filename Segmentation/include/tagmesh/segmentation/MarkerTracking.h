@@ -3,8 +3,8 @@
 // so in the next frame it is the crossing Newton reaches from its last position (the phase
 // of a tag line is carried by the tissue); a tag line meeting a contour is the crossing of
 // the same line with the new contour nearest its last position. A marker that cannot be
-// followed (no convergence, a jump, out of the myocardium) is dropped for good, never
-// re-assigned to another line.
+// followed (no convergence, a jump) is dropped for good, never re-assigned to another line;
+// one that steps just outside the segmented myocardium is kept but hidden for that frame.
 #include "tagmesh/segmentation/TagCrossings.h"
 
 #include <string>
@@ -18,14 +18,18 @@ struct TrackedMarker {
   std::string kind;          ///< "grid", "endo", "epi"
   int family = -1;           ///< for contour markers: the family of the line
   Eigen::Vector2d p = Eigen::Vector2d::Zero();
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero(); ///< last frame-to-frame displacement
   bool alive = true;
+  bool visible = true;       ///< inside this frame's myocardium (only visible markers are output)
 };
 
 /// Tag-line index of point p for a family whose line through `reference` is line 0
 /// (valid at end-diastole, where tags are straight as applied).
 int tagLineIndex(const TagFamily& family, const Eigen::Vector2d& reference, const Eigen::Vector2d& p);
 
-/// Advances the live grid markers to the frame of `a`/`b` (contours of that frame).
+/// Advances the live grid markers, each Newton search starting from its last position plus
+/// its last displacement (the heart moves smoothly), and failing when it moves farther than
+/// `maxMove` from that prediction to the frame of `a`/`b` (contours of that frame).
 void trackGridMarkers(std::vector<TrackedMarker>& markers, const TagFamilyResponse& a, const TagFamilyResponse& b,
                       const Contour2D& endo, const Contour2D& epi, double maxMove);
 

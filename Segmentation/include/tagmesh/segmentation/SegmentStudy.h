@@ -27,6 +27,8 @@ struct SegmentationOptions {
   double notchWidth = 0.3;                 ///< tag suppression, fraction of the tag frequency
   std::optional<Eigen::Vector3d> seed;     ///< a point in the LV cavity (patient mm); default automatic
   bool markers = true;
+  double localisationSigmaFactor = 0.4;    ///< markers tracked with the bank above, then placed with
+                                           ///< this narrower window (less bias from strain); 0 = off
   double minWallRatio = 0.75;              ///< a slice whose wall is darker than this fraction of the
                                            ///< study's median wall shows no myocardium (above the base)
 };
