@@ -1,6 +1,7 @@
 # Cross-module tests: the command's subcommands, and the installed package used from a
 # downstream project.
 add_subdirectory(Commands)
+add_subdirectory(Segmentation)
 
 add_test(NAME Install.DownstreamFindPackage
   COMMAND ${CMAKE_COMMAND}
