@@ -3,8 +3,11 @@
 #include "tagmesh/segmentation/Error.h"
 #include "tagmesh/segmentation/FloatImage.h"
 #include "tagmesh/segmentation/LVCentre.h"
+#include "tagmesh/segmentation/LongAxisBoundary.h"
 #include "tagmesh/segmentation/MarkerTracking.h"
 #include "tagmesh/segmentation/TagSuppression.h"
+
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -164,9 +167,67 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       ++out.slices[sa[i]].framesWithContours;
     }
   }
+  // Long-axis slices: rays from the LV axis of the same frame's short-axis contours. Their
+  // boundaries join the short-axis ones (after them) for the marker step.
+  std::vector<std::size_t> analysed = sa;
+  const std::size_t saCount = sa.size();
+  for (std::size_t s = 0; s < S; ++s) {
+    if (study.slices[s].role != SliceRole::LA)
+      continue;
+    analysed.push_back(s);
+    bounds.emplace_back(frames);
+    keep.emplace_back(frames, false);
+    const StudyImage& sl = study.slices[s];
+    const SliceGeometry& g = sl.image.geometry;
+    std::optional<ShortAxisBoundary> previous;
+    for (int f : frameOrder(study.endDiastolicFrame, frames)) {
+      std::vector<Eigen::Vector3d> c;
+      std::vector<double> area;
+      for (std::size_t i = 0; i < saCount; ++i)
+        if (i < saCount && keep[i][f] && !bounds[i][f].endo.empty()) {
+          c.push_back(study.slices[sa[i]].image.geometry.toPatient(contourCentroid(bounds[i][f].endo).x(),
+                                                                   contourCentroid(bounds[i][f].endo).y()));
+          area.push_back(contourArea(bounds[i][f].endo));
+        }
+      if (c.size() < 2) {
+        previous.reset();
+        continue;
+      }
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (const auto& x : c)
+        mean += x / static_cast<double>(c.size());
+      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+      for (const auto& x : c)
+        cov += (x - mean) * (x - mean).transpose();
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+      Eigen::Vector3d axis = eig.eigenvectors().col(2);
+      // Towards the apex the cavity shrinks.
+      double corr = 0;
+      for (std::size_t k = 0; k < c.size(); ++k)
+        corr += (c[k] - mean).dot(axis) * area[k];
+      if (corr > 0)
+        axis = -axis;
+      const Eigen::Vector3d pc = g.toPixel(mean), pa = g.toPixel(mean + 10 * axis);
+      const Eigen::Vector2d dir = (pa - pc).head<2>();
+      if (!detagged[s][f].inside(pc.x(), pc.y()) || dir.norm() < 1e-6) {
+        previous.reset();
+        continue;
+      }
+      const ShortAxisBoundary b = longAxisBoundary(detagged[s][f], pc.head<2>(), dir.normalized(), pixelSize(g),
+                                                   o.longAxis, previous ? &*previous : nullptr);
+      previous = b;
+      if (b.endo.empty() || b.epi.empty())
+        continue;
+      bounds.back()[f] = b;
+      keep.back()[f] = true;
+      appendContour(out.contours, sl, f, "endo", b.endo);
+      appendContour(out.contours, sl, f, "epi", b.epi);
+      ++out.slices[s].framesWithContours;
+    }
+  }
   // Markers: found at end-diastole (tags straight as applied), then tracked.
-  for (std::size_t i = 0; i < sa.size() && o.markers; ++i) {
-    const std::size_t s = sa[i];
+  for (std::size_t i = 0; i < analysed.size() && o.markers; ++i) {
+    const std::size_t s = analysed[i];
     const StudyImage& sl = study.slices[s];
     const std::vector<TagFamily>& fam = out.slices[s].families;
     if (fam.empty())

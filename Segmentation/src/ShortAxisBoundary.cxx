@@ -84,10 +84,12 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
   const int N = static_cast<int>(o.maxRadiusMm / pixelMm / dr);
   const int K = o.rays;
   std::vector<Eigen::Vector2d> dirs(K);
+  const bool closed = o.spanDeg >= 360;
   for (int k = 0; k < K; ++k) {
-    const double a = 2 * M_PI * k / K;
+    const double a = (o.startAngleDeg + (closed ? 360.0 * k / K : o.spanDeg * k / (K - 1))) * M_PI / 180.0;
     dirs[k] = {std::cos(a), std::sin(a)};
   }
+  out.endo.closed = out.epi.closed = closed;
   // Profiles and radial gradients; samples off the image are forbidden.
   std::vector<std::vector<double>> I(K, std::vector<double>(N)), G(K, std::vector<double>(N, 0));
   std::vector<int> last(K, N - 1);
@@ -135,7 +137,7 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
         C[k][n] = G[k][n] / gScale + 0.5 * tissue * dr;
       }
     }
-    endoPath = minimalPolarPath(C, maxJump, stepCost, true);
+    endoPath = minimalPolarPath(C, maxJump, stepCost, closed);
     for (int k = 0; k < K; ++k)
       out.endo.points.push_back(centre + endoPath[k] * dr * dirs[k]);
   }
@@ -164,7 +166,7 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
         C[k][t] = c;
       }
     }
-    wall = minimalPolarPath(C, std::max(1, maxJump / 2), 4 * stepCost, true);
+    wall = minimalPolarPath(C, std::max(1, maxJump / 2), 4 * stepCost, closed);
     std::vector<double> th(wall.begin(), wall.end());
     typicalThickness = std::max(1.0, median(th));
   }
@@ -172,8 +174,11 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
   for (int k = 0; k < K; ++k) {
     const int n0 = hasPool ? endoPath[k] : 0;
     out.epi.points.push_back(centre + (n0 + wall[k]) * dr * dirs[k]);
+    std::vector<double> ray;
     for (int t = wall[k] / 4; t < 3 * wall[k] / 4; ++t)
-      wallSamples.push_back(I[k][n0 + t]);
+      ray.push_back(I[k][n0 + t]);
+    out.rayWallLevels.push_back(median(ray));
+    wallSamples.insert(wallSamples.end(), ray.begin(), ray.end());
   }
   out.wallLevel = median(wallSamples);
   return out;

@@ -48,8 +48,14 @@ TEST(SegmentationAccuracy, PhantomStudyMeetsTheAcceptanceBounds)
   const auto truthMarkers = readMarkers(kStudy / "truth/markers.csv");
 
   // Contours: every SA slice the truth has at ED and ES.
-  int scored = 0;
+  int scored = 0, scoredLA = 0;
   for (const ContourAgreement& a : compareContours(seg.contours, truthContours)) {
+    if (a.slice.rfind("LA", 0) == 0 && (a.frame == 0 || a.frame == 7)) {
+      ++scoredLA;
+      ASSERT_TRUE(a.inResult && a.inReference) << a.slice << " frame " << a.frame;
+      EXPECT_LE(a.endoDistance, 1.5) << a.slice << " frame " << a.frame;
+      EXPECT_LE(a.epiDistance, 1.5) << a.slice << " frame " << a.frame;
+    }
     if (a.slice.rfind("SA", 0) != 0 || (a.frame != 0 && a.frame != 7) || !a.inReference)
       continue;
     ++scored;
@@ -58,6 +64,7 @@ TEST(SegmentationAccuracy, PhantomStudyMeetsTheAcceptanceBounds)
     EXPECT_LE(0.5 * (a.endoDistance + a.epiDistance), 1.0) << a.slice << " frame " << a.frame;
   }
   EXPECT_EQ(scored, 13); // 7 SA slices at ED, 6 at ES (the basal one is above the base then)
+  EXPECT_EQ(scoredLA, 4);
 
   // Markers at end-diastole.
   const double radius = 1.5; // pixels; tag lines are 5 pixels apart

@@ -5,6 +5,7 @@
 // from end-diastole. Output in the stage tables' types (patient LPS mm and pixels).
 #include "tagmesh/segmentation/ContourTable.h"
 #include "tagmesh/segmentation/GaborFilterBank.h"
+#include "tagmesh/segmentation/LongAxisBoundary.h"
 #include "tagmesh/segmentation/MarkerTable.h"
 #include "tagmesh/segmentation/ShortAxisBoundary.h"
 #include "tagmesh/segmentation/Study.h"
@@ -24,6 +25,7 @@ struct SegmentationOptions {
   GaborBankOptions gabor;
   TagSpectrumOptions spectrum;
   ShortAxisBoundaryOptions boundary;
+  LongAxisBoundaryOptions longAxis;
   double notchWidth = 0.3;                 ///< tag suppression, fraction of the tag frequency
   std::optional<Eigen::Vector3d> seed;     ///< a point in the LV cavity (patient mm); default automatic
   bool markers = true;

@@ -11,6 +11,8 @@ namespace tagmesh {
 
 struct ShortAxisBoundaryOptions {
   int rays = 96;
+  double startAngleDeg = 0;   ///< first ray, degrees from +u towards +v
+  double spanDeg = 360;       ///< under 360: an open contour over [start, start + span]
   double radialStep = 0.25;   ///< pixels between samples along a ray
   double maxRadiusMm = 50.0;  ///< search limit from the centre
   double minWallMm = 3.0;     ///< wall thickness limits
@@ -27,6 +29,7 @@ struct ShortAxisBoundary {
   double bloodLevel = 0;   ///< median intensity near the centre
   double wallLevel = 0;    ///< median intensity between the contours
   double threshold = 0;    ///< blood / tissue threshold (Otsu around the centre)
+  std::vector<double> rayWallLevels; ///< median intensity between the contours on each ray
 };
 
 /// `pixelMm`: in-plane pixel size. Throws Error when the centre lies outside the image.

@@ -1,0 +1,29 @@
+#pragma once
+// Endo- and epicardial contours of a long-axis slice: open curves from base to base round the
+// apex. Rays from a point on the LV axis (taken from the short-axis contours) sweep the
+// apical side with the short-axis dynamic programming; the curves end at the base, where
+// the wall between them stops looking like myocardium (above the base the ring is blood
+// and mediastinum).
+#include "tagmesh/segmentation/ShortAxisBoundary.h"
+
+namespace tagmesh {
+
+struct LongAxisBoundaryOptions {
+  ShortAxisBoundaryOptions rays = [] {
+    ShortAxisBoundaryOptions o;
+    o.rays = 120;
+    o.maxRadiusMm = 90;
+    return o;
+  }();
+  double halfSpanDeg = 155;     ///< rays cover apex direction +/- this
+  double minWallRatio = 0.75;   ///< of the typical wall/blood ratio, where the base cuts the wall
+};
+
+/// `centre`: pixels, inside the cavity on the long axis; `apexDirection`: in-plane unit vector
+/// (pixels) from the centre towards the apex. `previous`: this slice's last frame, or null.
+ShortAxisBoundary longAxisBoundary(const FloatImage& detagged, const Eigen::Vector2d& centre,
+                                   const Eigen::Vector2d& apexDirection, double pixelMm,
+                                   const LongAxisBoundaryOptions& options = {},
+                                   const ShortAxisBoundary* previous = nullptr);
+
+} // namespace tagmesh

@@ -1,0 +1,54 @@
+#include "tagmesh/segmentation/LongAxisBoundary.h"
+
+#include "tagmesh/segmentation/Error.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tagmesh {
+
+ShortAxisBoundary longAxisBoundary(const FloatImage& detagged, const Eigen::Vector2d& centre,
+                                   const Eigen::Vector2d& apexDirection, double pixelMm,
+                                   const LongAxisBoundaryOptions& o, const ShortAxisBoundary* previous)
+{
+  if (!(apexDirection.norm() > 0))
+    throw Error("long-axis boundary: no apex direction");
+  ShortAxisBoundaryOptions ro = o.rays;
+  const double apexAngle = std::atan2(apexDirection.y(), apexDirection.x()) * 180.0 / M_PI;
+  ro.startAngleDeg = apexAngle - o.halfSpanDeg;
+  ro.spanDeg = 2 * o.halfSpanDeg;
+  ShortAxisBoundary b = shortAxisBoundary(detagged, centre, pixelMm, ro, previous);
+  const int K = static_cast<int>(b.epi.points.size());
+  if (K < 8 || b.endo.empty())
+    return b;
+  // Wall/blood ratio per ray; its typical value from the apical half of the rays.
+  std::vector<double> ratio(K);
+  for (int k = 0; k < K; ++k)
+    ratio[k] = b.rayWallLevels[k] / std::max(1e-9, b.bloodLevel);
+  std::vector<double> mid(ratio.begin() + K / 4, ratio.begin() + 3 * K / 4);
+  std::nth_element(mid.begin(), mid.begin() + mid.size() / 2, mid.end());
+  const double cut = o.minWallRatio * mid[mid.size() / 2];
+  // Walk from the apex (middle ray) to each end; the wall ends at the first two rays in a row
+  // below the cut.
+  int lo = 0, hi = K - 1;
+  for (int k = K / 2; k > 0; --k)
+    if (ratio[k] < cut && ratio[k - 1] < cut) {
+      lo = k + 1;
+      break;
+    }
+  for (int k = K / 2; k + 1 < K; ++k)
+    if (ratio[k] < cut && ratio[k + 1] < cut) {
+      hi = k - 1;
+      break;
+    }
+  auto trim = [&](Contour2D& c) {
+    c.points = std::vector<Eigen::Vector2d>(c.points.begin() + lo, c.points.begin() + hi + 1);
+    c.closed = false;
+  };
+  trim(b.endo);
+  trim(b.epi);
+  b.rayWallLevels = std::vector<double>(b.rayWallLevels.begin() + lo, b.rayWallLevels.begin() + hi + 1);
+  return b;
+}
+
+} // namespace tagmesh
