@@ -1,0 +1,154 @@
+// Tag analysis on analytic images whose tag lines and crossings are known exactly.
+#include "tagmesh/segmentation/Error.h"
+#include "tagmesh/segmentation/GaborFilterBank.h"
+#include "tagmesh/segmentation/PolarPath.h"
+#include "tagmesh/segmentation/ShortAxisBoundary.h"
+#include "tagmesh/segmentation/TagCrossings.h"
+#include "tagmesh/segmentation/TagSpectrum.h"
+#include "tagmesh/segmentation/TagSuppression.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace tagmesh;
+
+namespace {
+
+// 1-1 SPAMM-like grid: |sin(pi d / s)| per family, d the distance across the lines from
+// (u0, v0); dark centre lines at d = k s.
+FloatImage gridImage(int n, double spacing, double angle1, double angle2, double u0, double v0, bool second = true)
+{
+  FloatImage img(n, n);
+  for (int v = 0; v < n; ++v)
+    for (int u = 0; u < n; ++u) {
+      double m = 100;
+      for (double a : second ? std::vector<double>{angle1, angle2} : std::vector<double>{angle1}) {
+        double ku, kv;
+        waveVector({spacing, a}, ku, kv);
+        m *= std::abs(std::sin(M_PI * (ku * (u - u0) + kv * (v - v0))));
+      }
+      img.at(u, v) = static_cast<float>(m + 50);
+    }
+  return img;
+}
+
+} // namespace
+
+TEST(TagSpectrum, EstimatesSpacingAndAnglesOfAGrid)
+{
+  const TagSpectrumEstimate e = estimateTagFamilies(gridImage(128, 6.0, 30.0, 120.0, 3.3, 1.7));
+  ASSERT_EQ(e.families.size(), 2u);
+  for (const TagFamily& f : e.families)
+    EXPECT_NEAR(f.spacing, 6.0, 0.12);
+  const double a = std::min(e.families[0].angle, e.families[1].angle);
+  const double b = std::max(e.families[0].angle, e.families[1].angle);
+  EXPECT_NEAR(a, 30.0, 1.0);
+  EXPECT_NEAR(b, 120.0, 1.0);
+}
+
+TEST(TagSpectrum, FindsOneFamilyForLinesAndNoneForAnUntaggedImage)
+{
+  EXPECT_EQ(estimateTagFamilies(gridImage(128, 7.0, 0.0, 0.0, 0, 2.5, false)).families.size(), 1u);
+  FloatImage disc(128, 128, 20.f);
+  for (int v = 0; v < 128; ++v)
+    for (int u = 0; u < 128; ++u)
+      if (std::hypot(u - 64, v - 60) < 25)
+        disc.at(u, v) = 200.f;
+  EXPECT_TRUE(estimateTagFamilies(disc).families.empty());
+}
+
+TEST(GaborFilterBank, PhaseIsPiOnTheTagCentreLines)
+{
+  const double s = 5.0;
+  const FloatImage img = gridImage(96, s, 45.0, 135.0, 40.2, 47.9, false);
+  const auto r = gaborTagResponses(img, {{s * 1.1, 48.0}}); // nominal off by 10 % and 3 degrees
+  double ku, kv;
+  waveVector({s, 45.0}, ku, kv);
+  // Points on the line through (40.2, 47.9) and on the line two spacings further.
+  for (double k : {0.0, 2.0})
+    for (double t : {-6.0, 0.0, 7.0}) {
+      const Eigen::Vector2d p = Eigen::Vector2d(40.2, 47.9) + k * s * Eigen::Vector2d(ku, kv).normalized() +
+                                t * Eigen::Vector2d(-kv, ku).normalized();
+      EXPECT_NEAR(std::abs(responsePhase(r[0], p)), M_PI, 0.05) << p.transpose();
+    }
+}
+
+TEST(TagCrossings, NewtonFindsTheExactGridCrossings)
+{
+  const double s = 5.0;
+  const FloatImage img = gridImage(96, s, 45.0, 135.0, 47.3, 45.6);
+  const auto r = gaborTagResponses(img, {{s, 45.0}, {s, 135.0}});
+  Eigen::Vector2d p(48.6, 44.1);
+  ASSERT_TRUE(refineTagCrossing(r[0], r[1], p));
+  EXPECT_NEAR(p.x(), 47.3, 0.02);
+  EXPECT_NEAR(p.y(), 45.6, 0.02);
+  // All crossings inside a ring: each within 0.05 px of the lattice.
+  Contour2D epi, endo;
+  for (int k = 0; k < 64; ++k) {
+    const double a = 2 * M_PI * k / 64;
+    epi.points.emplace_back(48 + 25 * std::cos(a), 48 + 25 * std::sin(a));
+    endo.points.emplace_back(48 + 12 * std::cos(a), 48 + 12 * std::sin(a));
+  }
+  const auto found = detectTagCrossings(r[0], r[1], endo, epi);
+  // Lattice points in the ring: area pi (25^2 - 12^2) / s^2 = about 60.
+  EXPECT_GT(found.size(), 50u);
+  EXPECT_LT(found.size(), 70u);
+  double ku, kv, lu, lv;
+  waveVector({s, 45.0}, ku, kv);
+  waveVector({s, 135.0}, lu, lv);
+  for (const auto& q : found) {
+    const double i = ku * (q.x() - 47.3) + kv * (q.y() - 45.6), j = lu * (q.x() - 47.3) + lv * (q.y() - 45.6);
+    EXPECT_NEAR(i, std::round(i), 0.05 / s);
+    EXPECT_NEAR(j, std::round(j), 0.05 / s);
+  }
+}
+
+TEST(TagSuppression, RemovesTheGridAndKeepsTheMean)
+{
+  const FloatImage img = gridImage(96, 5.0, 45.0, 135.0, 10, 10);
+  const FloatImage d = suppressTags(img, {{5.0, 45.0}, {5.0, 135.0}});
+  // The pattern swings 100 from line centre to square centre; what is left are its higher
+  // harmonics (not notched), a fraction of that, around the unchanged mean.
+  double lo = 1e9, hi = -1e9, mean = 0, meanD = 0, n = 0;
+  for (int v = 20; v < 76; ++v)
+    for (int u = 20; u < 76; ++u) {
+      lo = std::min<double>(lo, d.at(u, v));
+      hi = std::max<double>(hi, d.at(u, v));
+      mean += img.at(u, v);
+      meanD += d.at(u, v);
+      n += 1;
+    }
+  EXPECT_LT(hi - lo, 0.25 * 100);
+  EXPECT_NEAR(meanD / n, mean / n, 0.02 * mean / n);
+}
+
+TEST(PolarPath, FollowsTheCheapestRowAndClosesTheLoop)
+{
+  // Cheapest row 10 + 3 sin(angle): a smooth closed curve within the jump limit.
+  std::vector<std::vector<double>> cost(64, std::vector<double>(30, 1.0));
+  for (int k = 0; k < 64; ++k)
+    cost[k][static_cast<int>(std::lround(10 + 3 * std::sin(2 * M_PI * k / 64)))] = 0;
+  const auto path = minimalPolarPath(cost, 1, 0.01, true);
+  for (int k = 0; k < 64; ++k)
+    EXPECT_EQ(path[k], static_cast<int>(std::lround(10 + 3 * std::sin(2 * M_PI * k / 64))));
+  EXPECT_THROW(minimalPolarPath({}, 1, 0.0, true), Error);
+}
+
+TEST(ShortAxisBoundary, FindsTheWallOfAnAnalyticRing)
+{
+  // Blood disc r < 15, wall to r < 22 (darker), darker still outside; centre off the pool centre.
+  FloatImage img(100, 100);
+  for (int v = 0; v < 100; ++v)
+    for (int u = 0; u < 100; ++u) {
+      const double r = std::hypot(u - 50.3, v - 49.6);
+      img.at(u, v) = r < 15 ? 700.f : (r < 22 ? 300.f : 80.f);
+    }
+  const ShortAxisBoundary b = shortAxisBoundary(img, {52, 48}, 1.0);
+  ASSERT_FALSE(b.endo.empty());
+  for (const auto& p : b.endo.points)
+    EXPECT_NEAR(std::hypot(p.x() - 50.3, p.y() - 49.6), 15.0, 0.75);
+  for (const auto& p : b.epi.points)
+    EXPECT_NEAR(std::hypot(p.x() - 50.3, p.y() - 49.6), 22.0, 0.75);
+  EXPECT_THROW(shortAxisBoundary(img, {-5, 48}, 1.0), Error);
+}
