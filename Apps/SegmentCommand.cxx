@@ -51,6 +51,7 @@ void addSegmentCommand(CLI::App& app, const GlobalOptions& global)
     OutputStage stage(args->out);
     writeContours(seg.contours, stage.path("contours.csv"));
     writeMarkers(seg.markers, stage.path("markers.csv"));
+    writeMarkersVtp(seg.markers, stage.path("markers.vtp"));
     nlohmann::json summary;
     summary["study"] = fs::absolute(args->study).string();
     summary["end_diastolic_frame"] = seg.endDiastolicFrame;

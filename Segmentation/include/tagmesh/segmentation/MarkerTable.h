@@ -23,3 +23,11 @@ std::vector<MarkerPoint> readMarkers(const std::filesystem::path& path);
 void writeMarkers(const std::vector<MarkerPoint>& markers, const std::filesystem::path& path);
 
 } // namespace tagmesh
+
+namespace tagmesh {
+
+/// Markers as a VTK XML PolyData point set (ASCII .vtp, one vertex per row, patient mm) with
+/// point data id, frame, i, j and kind (0 grid, 1 endo, 2 epi), for ParaView and VTK.
+void writeMarkersVtp(const std::vector<MarkerPoint>& markers, const std::filesystem::path& path);
+
+} // namespace tagmesh
