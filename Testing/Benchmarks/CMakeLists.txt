@@ -7,3 +7,6 @@ target_include_directories(TagMeshDeformationBenchmarks PRIVATE ${PROJECT_SOURCE
 target_link_libraries(TagMeshDeformationBenchmarks PRIVATE TagMesh::Deformation benchmark::benchmark CGAL::CGAL)
 target_compile_definitions(TagMeshDeformationBenchmarks PRIVATE
   TAGMESH_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data" CGAL_EIGEN3_ENABLED)
+
+add_executable(TagMeshSegmentationSweep SegmentationSweep.cxx)
+target_link_libraries(TagMeshSegmentationSweep PRIVATE TagMeshPhantom TagMesh::Segmentation)
