@@ -26,6 +26,7 @@ void addSegmentCommand(CLI::App& app, const GlobalOptions& global)
     std::string study;
     std::string out;
     std::vector<double> seed;
+    std::string initContours;
     bool noMarkers = false;
     bool noPictures = false;
     bool json = false;
@@ -35,6 +36,8 @@ void addSegmentCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("-o,--output", args->out, "Output folder")->required();
   cmd->add_option("--seed", args->seed, "A point in the LV cavity, patient mm (x y z); default: found automatically")
       ->expected(3);
+  cmd->add_option("--init-contours", args->initContours,
+                  "contours.csv with endo/epi contours of some SA slices (e.g. drawn at end-diastole) to start from");
   cmd->add_flag("--no-markers", args->noMarkers, "Contours only");
   cmd->add_flag("--no-pictures", args->noPictures, "Do not draw the ED/ES slice pictures");
   cmd->add_flag("--json", args->json, "Print the summary as JSON");
@@ -46,6 +49,8 @@ void addSegmentCommand(CLI::App& app, const GlobalOptions& global)
     opt.markers = !args->noMarkers;
     if (!args->seed.empty())
       opt.seed = Eigen::Vector3d(args->seed[0], args->seed[1], args->seed[2]);
+    if (!args->initContours.empty())
+      opt.initialContours = readContours(args->initContours);
     const StudySegmentation seg =
         segmentStudy(study, opt, [&](double f, const std::string& what) { bar.update(what, 0.1 + 0.85 * f); });
     OutputStage stage(args->out);

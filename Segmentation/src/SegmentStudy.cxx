@@ -63,6 +63,46 @@ std::vector<int> frameOrder(int ed, int n)
   return order;
 }
 
+// A user's initial contours of one short-axis slice as the "previous frame" of its first
+// segmented frame; nullopt when there are none for the slice.
+std::optional<ShortAxisBoundary> initialBoundary(const std::vector<ContourPoint>& given, const StudyImage& slice,
+                                                 int ed, int frames)
+{
+  int best = -1;
+  for (const ContourPoint& p : given)
+    if (p.slice == slice.name) {
+      const int d = std::min((p.frame - ed + frames) % frames, (ed - p.frame + frames) % frames);
+      const int bd = best < 0 ? frames : std::min((best - ed + frames) % frames, (ed - best + frames) % frames);
+      if (d < bd)
+        best = p.frame;
+    }
+  if (best < 0)
+    return std::nullopt;
+  const SliceGeometry& g = slice.image.geometry;
+  const double halfThickness = 0.5 * std::max(g.thickness, g.columnSpacing); // mm
+  ShortAxisBoundary b;
+  for (const ContourPoint& p : given) {
+    if (p.slice != slice.name || p.frame != best)
+      continue;
+    const Eigen::Vector3d q = g.toPixel(p.x);
+    if (!std::isfinite(q.x()) || std::abs(q.z()) > halfThickness + 1e-6 || q.x() < 0 ||
+        q.y() < 0 || q.x() > g.columns - 1 || q.y() > g.rows - 1)
+      throw Error("initial contours: point " + std::to_string(p.index) + " of " + slice.name + " " + p.label +
+                  " lies outside the slice (off the image or its plane)");
+    if (p.label == "endo")
+      b.endo.points.push_back(q.head<2>());
+    else if (p.label == "epi")
+      b.epi.points.push_back(q.head<2>());
+    else
+      throw Error("initial contours: label '" + p.label + "' of " + slice.name + " is neither endo nor epi");
+  }
+  if (b.endo.points.size() < 3 || b.epi.points.size() < 3)
+    throw Error("initial contours: " + slice.name + " frame " + std::to_string(best) +
+                " needs an endo and an epi contour of at least 3 points each");
+  b.centre = contourCentroid(b.endo);
+  return b;
+}
+
 } // namespace
 
 std::vector<TagFamily> prescribedTagFamilies(const StudyImage& s)
@@ -119,13 +159,23 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
   std::vector<std::vector<BloodPoolCandidate>> candidates;
   std::vector<SliceGeometry> geometry;
   std::vector<std::string> names;
+  std::vector<std::optional<ShortAxisBoundary>> initial;
+  for (const ContourPoint& p : o.initialContours) {
+    const auto it = std::find_if(study.slices.begin(), study.slices.end(),
+                                 [&](const StudyImage& sl) { return sl.name == p.slice; });
+    if (it == study.slices.end() || it->role != SliceRole::SA)
+      throw Error("initial contours: the study has no short-axis slice named '" + p.slice + "'");
+  }
   for (std::size_t s = 0; s < S; ++s)
     if (study.slices[s].role == SliceRole::SA) {
       sa.push_back(s);
       const SliceGeometry& g = study.slices[s].image.geometry;
       geometry.push_back(g);
       names.push_back(study.slices[s].name);
-      if (o.seed) {
+      initial.push_back(initialBoundary(o.initialContours, study.slices[s], study.endDiastolicFrame, frames));
+      if (initial.back())
+        candidates.push_back({BloodPoolCandidate{initial.back()->centre, 0, 1, 1, 1}});
+      else if (o.seed) {
         const Eigen::Vector3d p = g.toPixel(*o.seed);
         if (!detagged[s][0].inside(p.x(), p.y()))
           throw Error(study.slices[s].name + ": the seed point projects outside the image");
@@ -141,7 +191,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     const std::size_t s = sa[i];
     const double px = pixelSize(study.slices[s].image.geometry);
     out.slices[s].centre = centres[i];
-    const ShortAxisBoundary* previous = nullptr;
+    const ShortAxisBoundary* previous = initial[i] ? &*initial[i] : nullptr;
     for (int f : frameOrder(study.endDiastolicFrame, frames)) {
       const Eigen::Vector2d c =
           previous && !previous->endo.empty() ? contourCentroid(previous->endo) : (previous ? previous->centre : centres[i]);

@@ -1,3 +1,3 @@
 # The segmentation stage scored against the phantom's ground truth (ExampleData/study/truth).
-tagmesh_add_gtest(TagMeshSegmentationAccuracyTests SegmentationAccuracyTest.cxx)
+tagmesh_add_gtest(TagMeshSegmentationAccuracyTests SegmentationAccuracyTest.cxx InitialContoursTest.cxx)
 target_link_libraries(TagMeshSegmentationAccuracyTests PRIVATE TagMesh::Segmentation)

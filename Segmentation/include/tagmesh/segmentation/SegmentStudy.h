@@ -28,6 +28,10 @@ struct SegmentationOptions {
   LongAxisBoundaryOptions longAxis;
   double notchWidth = 0.3;                 ///< tag suppression, fraction of the tag frequency
   std::optional<Eigen::Vector3d> seed;     ///< a point in the LV cavity (patient mm); default automatic
+  /// Initial endo/epi contours (patient mm) of some short-axis slices, e.g. drawn by hand at
+  /// end-diastole: each such slice starts from its contours at the frame nearest end-diastole
+  /// (centre and search band) instead of the automatic centre.
+  std::vector<ContourPoint> initialContours;
   bool markers = true;
   double localisationSigmaFactor = 0.4;    ///< markers tracked with the bank above, then placed with
                                            ///< this narrower window (less bias from strain); 0 = off
