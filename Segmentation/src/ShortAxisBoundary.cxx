@@ -154,11 +154,17 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
     for (int k = 0; k < K; ++k) {
       const int n0 = hasPool ? endoPath[k] : 0;
       const double prior = previous ? priorRadius(previous->epi, k) : -1.0;
+      // The tail of the endocardial edge, where |gradient| still falls away from it (wide
+      // at wide tag spacings, blurred by the de-tagging notches), is no epicardial edge.
+      int tailEnd = n0 + 1;
+      while (hasPool && tailEnd + 1 <= last[k] && std::abs(G[k][tailEnd + 1]) <= std::abs(G[k][tailEnd]))
+        ++tailEnd;
       for (int t = t0; t <= tMax && n0 + t <= last[k]; ++t) {
         const int n = n0 + t;
         if (prior > 0 && std::abs(n * dr - prior) > band)
           continue;
-        double c = -std::abs(G[k][n]) / gScale;
+        const double g = std::abs(G[k][n]);
+        double c = -(n < tailEnd ? 0.25 * g : g) / gScale;
         if (typicalThickness > 0) {
           const double d = (t - typicalThickness) / typicalThickness;
           c += o.thicknessWeight * d * d;

@@ -135,6 +135,27 @@ TEST(PolarPath, FollowsTheCheapestRowAndClosesTheLoop)
   EXPECT_THROW(minimalPolarPath({}, 1, 0.0, true), Error);
 }
 
+TEST(ShortAxisBoundary, ThinWallBeyondABlurredEndocardialEdge)
+{
+  // Apical slice: pool r < 9 whose edge is blurred (sigma 2 px, as wide-spaced de-tagging
+  // leaves it), a thin wall to r = 14 and a weak outer edge. The endocardial edge's tail is
+  // steeper than the epicardial edge just beyond the minimum wall; the epicardium must still
+  // be found at r = 14.
+  FloatImage img(80, 80);
+  for (int v = 0; v < 80; ++v)
+    for (int u = 0; u < 80; ++u) {
+      const double r = std::hypot(u - 40.2, v - 39.7);
+      const double pool = 0.5 * std::erfc((r - 9.0) / (2.0 * M_SQRT2)); // 1 inside, 0 outside
+      img.at(u, v) = static_cast<float>(r < 14 ? 300 + 400 * pool : 200);
+    }
+  const ShortAxisBoundary b = shortAxisBoundary(img, {40, 40}, 1.4);
+  ASSERT_FALSE(b.endo.empty());
+  for (const auto& p : b.endo.points)
+    EXPECT_NEAR(std::hypot(p.x() - 40.2, p.y() - 39.7), 9.0, 0.75);
+  for (const auto& p : b.epi.points)
+    EXPECT_NEAR(std::hypot(p.x() - 40.2, p.y() - 39.7), 14.0, 0.75);
+}
+
 TEST(ShortAxisBoundary, FindsTheWallOfAnAnalyticRing)
 {
   // Blood disc r < 15, wall to r < 22 (darker), darker still outside; centre off the pool centre.
