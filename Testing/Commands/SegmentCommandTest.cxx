@@ -43,3 +43,25 @@ TEST(SegmentCommand, BadStudyExitsTwoWithOneLineAndNoOutput)
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_FALSE(fs::exists(out));
 }
+
+TEST(SegmentCommand, InitialContoursOfAnUnknownSliceAreRefusedWithNoOutput)
+{
+  const fs::path dir = test::tempDir("segment-init");
+  fs::create_directories(dir);
+  ContourPoint p;
+  p.slice = "SA42";
+  p.label = "endo";
+  writeContours({p, p, p}, dir / "init.csv");
+  const fs::path out = dir / "out";
+  const auto r = test::runTagmesh("segment " + (fs::path(TAGMESH_SOURCE_DIR) / "ExampleData/study").string() +
+                                  " --no-markers --init-contours " + (dir / "init.csv").string() + " -o " + out.string());
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("SA42"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  const auto missing = test::runTagmesh("segment " + (fs::path(TAGMESH_SOURCE_DIR) / "ExampleData/study").string() +
+                                        " --init-contours " + (dir / "absent.csv").string() + " -o " + out.string());
+  EXPECT_EQ(missing.exitCode, 2);
+  EXPECT_NE(missing.err.find("absent.csv"), std::string::npos) << missing.err;
+  EXPECT_FALSE(fs::exists(out));
+}
