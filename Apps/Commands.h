@@ -16,5 +16,6 @@ void addDeformCommand(CLI::App& app, const GlobalOptions& global);
 void addQualityCommand(CLI::App& app, const GlobalOptions& global);
 void addCompareCommand(CLI::App& app, const GlobalOptions& global);
 void addSegmentCommand(CLI::App& app, const GlobalOptions& global);
+void addLandmarksCommand(CLI::App& app, const GlobalOptions& global);
 
 } // namespace tagmesh::app

@@ -28,6 +28,8 @@ std::vector<LandmarkPair> readLandmarks(const std::filesystem::path& path)
       p.slice = t.text(r, t.column("slice"));
     p.model = {t.number(r, cmx), t.number(r, cmy), t.number(r, cmz)};
     p.image = {t.number(r, cix), t.number(r, ciy), t.number(r, ciz)};
+    if (t.hasColumn("index"))
+      p.index = static_cast<int>(t.integer(r, t.column("index")));
     if (bary) {
       p.triangle = static_cast<int>(t.integer(r, t.column("triangle")));
       p.u = t.number(r, t.column("bary_u"));
@@ -43,11 +45,11 @@ std::vector<LandmarkPair> readLandmarks(const std::filesystem::path& path)
 void writeLandmarks(const std::vector<LandmarkPair>& pairs, const std::filesystem::path& path)
 {
   CsvTable t({"id", "label", "slice", "model_x", "model_y", "model_z", "image_x", "image_y", "image_z", "triangle",
-              "bary_u", "bary_v"});
+              "bary_u", "bary_v", "index"});
   for (const auto& p : pairs)
     t.addRow({std::to_string(p.id), p.label, p.slice, formatNumber(p.model[0]), formatNumber(p.model[1]),
               formatNumber(p.model[2]), formatNumber(p.image[0]), formatNumber(p.image[1]), formatNumber(p.image[2]),
-              std::to_string(p.triangle), formatNumber(p.u, 9), formatNumber(p.v, 9)});
+              std::to_string(p.triangle), formatNumber(p.u, 9), formatNumber(p.v, 9), std::to_string(p.index)});
   t.write(path);
 }
 

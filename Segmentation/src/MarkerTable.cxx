@@ -2,7 +2,7 @@
 
 #include "tagmesh/segmentation/CsvTable.h"
 #include "tagmesh/segmentation/Error.h"
-#include "tagmesh/segmentation/OutputStage.h"
+#include "tagmesh/segmentation/PointSetVtp.h"
 
 namespace tagmesh {
 
@@ -47,39 +47,19 @@ void writeMarkers(const std::vector<MarkerPoint>& markers, const std::filesystem
   t.write(path);
 }
 
-} // namespace tagmesh
-
-namespace tagmesh {
-
 void writeMarkersVtp(const std::vector<MarkerPoint>& markers, const std::filesystem::path& path)
 {
-  const std::size_t n = markers.size();
-  std::string s = "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-                  "<PolyData>\n<Piece NumberOfPoints=\"" + std::to_string(n) + "\" NumberOfVerts=\"" +
-                  std::to_string(n) + "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n";
-  s += "<PointData>\n";
-  auto intArray = [&](const char* name, const char* type, auto get) {
-    s += std::string("<DataArray type=\"") + type + "\" Name=\"" + name + "\" format=\"ascii\">\n";
-    for (const auto& m : markers)
-      s += std::to_string(get(m)) + "\n";
-    s += "</DataArray>\n";
-  };
-  intArray("id", "Int64", [](const MarkerPoint& m) { return m.id; });
-  intArray("frame", "Int32", [](const MarkerPoint& m) { return m.frame; });
-  intArray("i", "Int32", [](const MarkerPoint& m) { return m.i; });
-  intArray("j", "Int32", [](const MarkerPoint& m) { return m.j; });
-  intArray("kind", "Int32", [](const MarkerPoint& m) { return m.kind == "grid" ? 0 : (m.kind == "endo" ? 1 : 2); });
-  s += "</PointData>\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (const auto& m : markers)
-    s += formatNumber(m.x.x()) + " " + formatNumber(m.x.y()) + " " + formatNumber(m.x.z()) + "\n";
-  s += "</DataArray>\n</Points>\n<Verts>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (std::size_t k = 0; k < n; ++k)
-    s += std::to_string(k) + "\n";
-  s += "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  for (std::size_t k = 0; k < n; ++k)
-    s += std::to_string(k + 1) + "\n";
-  s += "</DataArray>\n</Verts>\n</Piece>\n</PolyData>\n</VTKFile>\n";
-  writeFileAtomically(path, s);
+  std::vector<Eigen::Vector3d> points;
+  std::vector<IntPointArray> arrays{{"id", {}}, {"frame", {}}, {"i", {}}, {"j", {}}, {"kind", {}}};
+  for (const auto& m : markers) {
+    points.push_back(m.x);
+    arrays[0].values.push_back(m.id);
+    arrays[1].values.push_back(m.frame);
+    arrays[2].values.push_back(m.i);
+    arrays[3].values.push_back(m.j);
+    arrays[4].values.push_back(m.kind == "grid" ? 0 : (m.kind == "endo" ? 1 : 2));
+  }
+  writePointSetVtp(path, points, arrays);
 }
 
 } // namespace tagmesh

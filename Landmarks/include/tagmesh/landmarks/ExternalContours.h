@@ -1,0 +1,34 @@
+#pragma once
+// Contours drawn by other tools: a CSV or TSV table of 3D points in patient mm with a header
+// row. Which columns hold x, y, z, the slice id, the contour label (and optionally the frame
+// and the order along the contour), and which label values mean endocardium and epicardium,
+// is given by a mapping: options, or a small JSON file (docs/formats.md). The defaults read
+// TagMesh's own contours.csv.
+#include "tagmesh/segmentation/ContourTable.h"
+#include "tagmesh/segmentation/StudyManifest.h"
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace tagmesh {
+
+struct ContourColumns {
+  std::string x = "x", y = "y", z = "z";
+  std::string slice = "slice", label = "label";
+  std::string frame = "frame";  ///< optional column: absent means frame 0
+  std::string index = "index";  ///< optional column: absent means the file's row order
+  std::map<std::string, std::string> labels;     ///< file value -> "endo" / "epi"; values not listed must be endo/epi
+  std::map<std::string, SliceRole> roles;        ///< slice id -> SA / LA, where the planes should not decide
+};
+
+/// The mapping in `path`: {"columns": {"x": ..., "slice": ..., ...}, "labels": {"LV Endo":
+/// "endo", ...}, "roles": {"S3": "SA", ...}}; every key optional. Throws Error naming the key.
+ContourColumns readContourColumns(const std::filesystem::path& path);
+
+/// Points of the table at `path` under `columns`. Throws Error naming the file, row and
+/// column for a missing column, a non-numeric coordinate or an unknown label value.
+std::vector<ContourPoint> readExternalContours(const std::filesystem::path& path, const ContourColumns& columns = {});
+
+} // namespace tagmesh

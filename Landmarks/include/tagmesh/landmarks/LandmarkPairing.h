@@ -1,0 +1,43 @@
+#pragma once
+// Paired landmarks from the image contours of one frame and a generic model: image
+// landmarks sampled on every contour; each image plane mapped to the model (same position
+// relative to base and apex, same orientation relative to the long axis and reference),
+// the model cut there, and the cut sampled by the same rule, so model landmark i matches
+// image landmark i. Each model landmark is embedded in the model (triangle + barycentric).
+#include "tagmesh/landmarks/LVFrame.h"
+#include "tagmesh/landmarks/SliceContours.h"
+#include "tagmesh/segmentation/LandmarkTable.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tagmesh {
+
+struct LandmarkOptions {
+  int shortAxisPoints = 16; ///< per SA contour: 7 SA slices x 2 contours + 2 LA slices give about 270
+  int longAxisPoints = 12;  ///< per LA contour, both ends included
+  bool apex = true;         ///< one apex landmark per LA slice whose epicardium turns round the apex
+  std::optional<Eigen::Vector3d> imageReference; ///< angle 0 in the image (patient mm), e.g. towards the RV
+  std::optional<Eigen::Vector3d> modelReference; ///< the same anatomical direction in the model frame
+};
+
+struct PlaneCorrespondence {
+  std::string slice;
+  SliceRole role = SliceRole::SA;
+  Eigen::Vector3d imagePoint, imageNormal, modelPoint, modelNormal;
+  double relativePosition = 0; ///< 0 at the base, 1 at the apex (where the plane meets the axis)
+};
+
+struct LandmarkSet {
+  std::vector<LandmarkPair> pairs;
+  LVFrame imageFrame, modelFrame;
+  std::vector<PlaneCorrespondence> planes;
+};
+
+/// Throws Error naming the slice when a mapped plane misses the model, when the model's cut
+/// lacks a contour the image has (e.g. no cavity), or for invalid counts.
+LandmarkSet pairLandmarks(const std::vector<SliceContours>& slices, const Eigen::MatrixX3d& V,
+                          const Eigen::MatrixX3i& F, const LandmarkOptions& options = {});
+
+} // namespace tagmesh

@@ -1,0 +1,226 @@
+#include "tagmesh/landmarks/LandmarkPairing.h"
+
+#include "tagmesh/landmarks/CorrespondingSamples.h"
+#include "tagmesh/landmarks/PlaneCut.h"
+#include "tagmesh/segmentation/Error.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tagmesh {
+namespace {
+
+Eigen::Vector3d mapDirection(const Eigen::Vector3d& d, const LVFrame& from, const LVFrame& to)
+{
+  return (d.dot(from.reference) * to.reference + d.dot(from.side()) * to.side() + d.dot(from.axis) * to.axis).normalized();
+}
+
+Eigen::Vector3d mean(const Eigen::MatrixX3d& P) { return P.colwise().mean().transpose(); }
+
+// Area centroid of a closed planar polyline, as LVFrame uses for the axis.
+Eigen::Vector3d loopCentre(const Eigen::MatrixX3d& P)
+{
+  const Eigen::Vector3d m = mean(P);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double area = 0;
+  for (Eigen::Index i = 0; i < P.rows(); ++i) {
+    const Eigen::Vector3d a = P.row(i).transpose(), b = P.row((i + 1) % P.rows()).transpose();
+    const double w = (a - m).cross(b - m).norm();
+    sum += w * (m + a + b) / 3.0;
+    area += w;
+  }
+  return area > 0 ? Eigen::Vector3d(sum / area) : m;
+}
+
+// A piece of a cut: segments [first, first + count) of `c` (indices modulo its size).
+CutPolyline piece(const CutPolyline& c, int first, int count)
+{
+  CutPolyline out;
+  out.closed = false;
+  const int n = static_cast<int>(c.points.rows());
+  out.points.resize(count + 1, 3);
+  for (int k = 0; k <= count; ++k)
+    out.points.row(k) = c.points.row((first + k) % n);
+  for (int k = 0; k < count; ++k) {
+    const int s = (first + k) % static_cast<int>(c.triangles.size());
+    out.triangles.push_back(c.triangles[s]);
+    out.segmentStart.push_back(c.segmentStart[s]);
+    out.segmentEnd.push_back(c.segmentEnd[s]);
+  }
+  return out;
+}
+
+struct ModelSample {
+  Eigen::Vector3d x;
+  int triangle;
+  Eigen::Vector3d bary;
+};
+
+ModelSample modelSample(const CutPolyline& c, const ArcPosition& q)
+{
+  const Eigen::Vector3d b = (1 - q.t) * c.segmentStart[q.segment] + q.t * c.segmentEnd[q.segment];
+  return {pointAt(c.points, q), c.triangles[q.segment], b};
+}
+
+} // namespace
+
+LandmarkSet pairLandmarks(const std::vector<SliceContours>& slices, const Eigen::MatrixX3d& V,
+                          const Eigen::MatrixX3i& F, const LandmarkOptions& o)
+{
+  if (o.shortAxisPoints < 3 || o.longAxisPoints < 2)
+    throw Error("landmarks: need at least 3 points per short-axis contour and 2 per long-axis contour");
+  LandmarkSet out;
+  out.imageFrame = imageLVFrame(slices, o.imageReference);
+  out.modelFrame = modelLVFrame(V, F, o.modelReference);
+  const LVFrame& im = out.imageFrame;
+  const LVFrame& mo = out.modelFrame;
+  // Image lengths map to model lengths by the base-apex ratio (isotropic, as the global step).
+  const double scale = im.lengthKnown && im.length > 0 ? mo.length / im.length : 1.0;
+  // Base triangles (flat, facing along the axis near the base level) split long-axis cuts.
+  auto isBase = [&](int f) {
+    const Eigen::Vector3d a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    const double level = ((a + b + c) / 3.0 - mo.base).dot(mo.axis);
+    return n.norm() > 0 && std::abs(n.normalized().dot(mo.axis)) > std::cos(30.0 * M_PI / 180.0) &&
+           level > -0.1 * mo.length;
+  };
+
+  long id = 1;
+  auto add = [&](const SliceContours& s, const std::string& label, int index, const Eigen::Vector3d& image,
+                 const ModelSample& m) {
+    LandmarkPair p;
+    p.id = id++;
+    p.label = std::string(s.role == SliceRole::SA ? "SA/" : "LA/") + label;
+    p.slice = s.slice;
+    p.index = index;
+    p.image = image;
+    p.model = m.x;
+    p.triangle = m.triangle;
+    p.u = m.bary[1];
+    p.v = m.bary[2];
+    out.pairs.push_back(p);
+  };
+
+  for (const SliceContours& s : slices) {
+    PlaneCorrespondence pc;
+    pc.slice = s.slice;
+    pc.role = s.role;
+    pc.imageNormal = s.normal;
+    pc.modelNormal = mapDirection(s.normal, im, mo);
+    // The plane's anchor: where it meets the axis (SA), else its point nearest the base point.
+    const double an = im.axis.dot(s.normal);
+    if (s.role == SliceRole::SA && std::abs(an) > 0.3)
+      pc.imagePoint = im.base + ((s.planePoint - im.base).dot(s.normal) / an) * im.axis;
+    else
+      pc.imagePoint = im.base + ((s.planePoint - im.base).dot(s.normal)) * s.normal;
+    Eigen::Vector3d local = im.local(pc.imagePoint);
+    if (!im.lengthKnown) // one slice, no long axis: mid-ventricular
+      local.z() = -0.5 * mo.length / scale;
+    pc.relativePosition = im.length > 0 ? -local.z() / im.length : 0.5;
+    pc.modelPoint = mo.fromLocal(scale * local);
+    out.planes.push_back(pc);
+
+    const std::string where = "landmarks: slice " + s.slice + " (model plane at " +
+                              std::to_string(static_cast<int>(std::lround(100 * pc.relativePosition))) +
+                              " % from base to apex)";
+    const std::vector<CutPolyline> cuts = cutByPlane(V, F, pc.modelPoint, pc.modelNormal);
+    if (cuts.empty())
+      throw Error(where + ": the plane misses the model");
+
+    if (s.role == SliceRole::SA) {
+      std::vector<const CutPolyline*> loops;
+      for (const auto& c : cuts)
+        if (c.closed && c.points.rows() >= 3)
+          loops.push_back(&c);
+      std::sort(loops.begin(), loops.end(), [&](const CutPolyline* a, const CutPolyline* b) {
+        return enclosedArea(a->points, pc.modelNormal) > enclosedArea(b->points, pc.modelNormal);
+      });
+      const bool hasEndo = s.endo.rows() >= 3, hasEpi = s.epi.rows() >= 3;
+      if (loops.empty())
+        throw Error(where + ": the model's cut there has no closed contour");
+      if (hasEndo && loops.size() < 2)
+        throw Error(where + ": the model's cut there has no cavity, the image has an endocardium");
+      const CutPolyline* modelEpi = loops[0];
+      const CutPolyline* modelEndo = loops.size() >= 2 ? loops[1] : nullptr;
+      const Eigen::Vector3d imageCentre = loopCentre(hasEndo ? s.endo : s.epi);
+      const Eigen::Vector3d modelCentre = loopCentre(hasEndo ? modelEndo->points : modelEpi->points);
+      for (int pass = 0; pass < 2; ++pass) {
+        const bool endo = pass == 0;
+        if ((endo && !hasEndo) || (!endo && !hasEpi))
+          continue;
+        const Eigen::MatrixX3d& P = endo ? s.endo : s.epi;
+        const CutPolyline& M = endo ? *modelEndo : *modelEpi;
+        const auto qi = closedContourSamples(P, im, imageCentre, o.shortAxisPoints);
+        const auto qm = closedContourSamples(M.points, mo, modelCentre, o.shortAxisPoints);
+        for (int k = 0; k < o.shortAxisPoints; ++k)
+          add(s, endo ? "endo" : "epi", k, pointAt(P, qi[k]), modelSample(M, qm[k]));
+      }
+      continue;
+    }
+
+    // Long axis: the cut's loop without its base segments gives the open endo and epi curves.
+    std::vector<CutPolyline> curves;
+    for (const auto& c : cuts) {
+      const int n = static_cast<int>(c.triangles.size());
+      std::vector<char> base(n);
+      for (int k = 0; k < n; ++k)
+        base[k] = isBase(c.triangles[k]);
+      int first = 0;
+      while (first < n && !base[first])
+        ++first;
+      if (first == n) {
+        if (!c.closed)
+          curves.push_back(c);
+        continue;
+      }
+      for (int k = 1; k <= n; ++k) { // runs of non-base segments, cyclically after a base one
+        const int s0 = (first + k) % n;
+        if (base[s0])
+          continue;
+        int len = 0;
+        while (len < n && !base[(s0 + len) % n])
+          ++len;
+        curves.push_back(piece(c, s0, len));
+        k += len;
+      }
+    }
+    std::sort(curves.begin(), curves.end(), [](const CutPolyline& a, const CutPolyline& b) {
+      return polylineLength(a.points, false) > polylineLength(b.points, false);
+    });
+    if (curves.size() > 2)
+      curves.resize(2);
+    const bool hasEndo = s.endo.rows() >= 2, hasEpi = s.epi.rows() >= 2;
+    if (curves.size() < static_cast<std::size_t>(hasEndo) + hasEpi)
+      throw Error(where + ": the model's cut there does not give an endocardial and an epicardial curve");
+    // The epicardium lies farther from the axis.
+    auto axisDistance = [&](const CutPolyline& c) {
+      double d = 0;
+      for (Eigen::Index i = 0; i < c.points.rows(); ++i) {
+        const Eigen::Vector3d l = mo.local(c.points.row(i).transpose());
+        d += std::hypot(l.x(), l.y());
+      }
+      return d / c.points.rows();
+    };
+    if (curves.size() == 2 && axisDistance(curves[0]) < axisDistance(curves[1]))
+      std::swap(curves[0], curves[1]);
+    for (int pass = 0; pass < 2; ++pass) {
+      const bool endo = pass == 0;
+      if ((endo && !hasEndo) || (!endo && !hasEpi))
+        continue;
+      const Eigen::MatrixX3d& P = endo ? s.endo : s.epi;
+      const CutPolyline& M = endo && curves.size() == 2 ? curves[1] : curves[0];
+      const auto qi = openContourSamples(P, im, s.normal, o.longAxisPoints);
+      const auto qm = openContourSamples(M.points, mo, pc.modelNormal, o.longAxisPoints);
+      for (int k = 0; k < o.longAxisPoints; ++k)
+        add(s, endo ? "endo" : "epi", k, pointAt(P, qi[k]), modelSample(M, qm[k]));
+      if (!endo && o.apex) {
+        const auto ti = apexOfOpenContour(P, im), tm = apexOfOpenContour(M.points, mo);
+        if (ti && tm)
+          add(s, "apex", 0, pointAt(P, *ti), modelSample(M, *tm));
+      }
+    }
+  }
+  return out;
+}
+
+} // namespace tagmesh

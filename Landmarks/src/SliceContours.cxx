@@ -1,0 +1,90 @@
+#include "tagmesh/landmarks/SliceContours.h"
+
+#include "tagmesh/segmentation/Error.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace tagmesh {
+namespace {
+
+Eigen::MatrixX3d toMatrix(std::vector<const ContourPoint*> pts, const std::string& what)
+{
+  std::sort(pts.begin(), pts.end(), [](const ContourPoint* a, const ContourPoint* b) { return a->index < b->index; });
+  for (std::size_t i = 1; i < pts.size(); ++i)
+    if (pts[i]->index == pts[i - 1]->index)
+      throw Error(what + ": index " + std::to_string(pts[i]->index) + " appears twice");
+  if (pts.size() < 3)
+    throw Error(what + ": a contour needs at least 3 points, found " + std::to_string(pts.size()));
+  Eigen::MatrixX3d P(pts.size(), 3);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (!pts[i]->x.allFinite())
+      throw Error(what + ": point " + std::to_string(pts[i]->index) + " has non-finite coordinates");
+    P.row(i) = pts[i]->x.transpose();
+  }
+  return P;
+}
+
+} // namespace
+
+std::vector<SliceContours> groupSliceContours(const std::vector<ContourPoint>& points, int frame,
+                                              const std::map<std::string, SliceRole>& roles)
+{
+  std::vector<std::string> order;
+  std::map<std::string, std::map<std::string, std::vector<const ContourPoint*>>> bySlice;
+  for (const ContourPoint& p : points) {
+    if (p.frame != frame)
+      continue;
+    if (p.label != "endo" && p.label != "epi")
+      throw Error("contours: slice " + p.slice + " has label '" + p.label + "' (expected endo or epi)");
+    if (!bySlice.count(p.slice))
+      order.push_back(p.slice);
+    bySlice[p.slice][p.label].push_back(&p);
+  }
+  if (order.empty())
+    throw Error("contours: no contour at frame " + std::to_string(frame));
+  std::vector<SliceContours> out;
+  for (const std::string& name : order) {
+    SliceContours s;
+    s.slice = name;
+    auto& labels = bySlice[name];
+    if (labels.count("endo"))
+      s.endo = toMatrix(labels["endo"], "contours: slice " + name + " endo");
+    if (labels.count("epi"))
+      s.epi = toMatrix(labels["epi"], "contours: slice " + name + " epi");
+    Eigen::MatrixX3d all(s.endo.rows() + s.epi.rows(), 3);
+    all << s.endo, s.epi;
+    s.planePoint = all.colwise().mean().transpose();
+    const Eigen::MatrixX3d d = all.rowwise() - s.planePoint.transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(d.transpose() * d);
+    s.normal = eig.eigenvectors().col(0);
+    const double off = (d * s.normal).cwiseAbs().maxCoeff();
+    if (off > 1.0)
+      throw Error("contours: the points of slice " + name + " do not lie in one plane (" + std::to_string(off) +
+                  " mm off)");
+    out.push_back(s);
+  }
+  // Roles: given, else the largest group of parallel planes is short-axis.
+  std::size_t best = 0, bestCount = 0;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    std::size_t c = 0;
+    for (const auto& t : out)
+      c += std::abs(out[i].normal.dot(t.normal)) > std::cos(20.0 * M_PI / 180.0);
+    if (c > bestCount) {
+      best = i;
+      bestCount = c;
+    }
+  }
+  for (auto& s : out) {
+    const auto it = roles.find(s.slice);
+    s.role = it != roles.end() ? it->second
+                               : (std::abs(s.normal.dot(out[best].normal)) > std::cos(20.0 * M_PI / 180.0) ? SliceRole::SA
+                                                                                                           : SliceRole::LA);
+  }
+  return out;
+}
+
+} // namespace tagmesh
