@@ -2,6 +2,7 @@
 # downstream project.
 add_subdirectory(Commands)
 add_subdirectory(Segmentation)
+add_subdirectory(Landmarks)
 
 add_test(NAME Install.DownstreamFindPackage
   COMMAND ${CMAKE_COMMAND}
