@@ -17,5 +17,6 @@ void addQualityCommand(CLI::App& app, const GlobalOptions& global);
 void addCompareCommand(CLI::App& app, const GlobalOptions& global);
 void addSegmentCommand(CLI::App& app, const GlobalOptions& global);
 void addLandmarksCommand(CLI::App& app, const GlobalOptions& global);
+void addBuildModelCommand(CLI::App& app, const GlobalOptions& global);
 
 } // namespace tagmesh::app

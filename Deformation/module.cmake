@@ -2,7 +2,8 @@
 set(TAGMESH_MODULE_DEPENDS Segmentation)
 set(TAGMESH_MODULE_ITK_COMPONENTS "")
 set(TAGMESH_MODULE_VTK_COMPONENTS CommonCore CommonDataModel IOXML IOLegacy IOGeometry IOPLY FiltersCore CommonTransforms CommonExecutionModel)
-set(TAGMESH_MODULE_PACKAGES Eigen3 OpenCV)
+set(TAGMESH_MODULE_PACKAGES Eigen3 OpenCV CGAL)
 set(TAGMESH_MODULE_PUBLIC_LIBRARIES Eigen3::Eigen)
-set(TAGMESH_MODULE_PRIVATE_LIBRARIES ${TAGMESH_CHOLMOD_TARGET} opencv_core opencv_imgproc opencv_imgcodecs)
+# CGAL (header-only, heavy templates) only in IsotropicRemeshing.cxx.
+set(TAGMESH_MODULE_PRIVATE_LIBRARIES ${TAGMESH_CHOLMOD_TARGET} opencv_core opencv_imgproc opencv_imgcodecs CGAL::CGAL)
 set(TAGMESH_MODULE_TEST_LIBRARIES VTK::FiltersVerdict)
