@@ -10,7 +10,7 @@ namespace tagmesh {
 struct RemeshOptions {
   int targetVertices = 2800;
   int iterations = 5;
-  double featureAngleDeg = 60; ///< dihedral angle above which an edge is a crease to keep
+  double featureAngleDeg = 80; ///< dihedral angle above which an edge is a crease to keep
 };
 
 /// The edge length is chosen from the area for about `targetVertices` vertices, then
