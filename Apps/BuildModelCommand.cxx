@@ -1,6 +1,7 @@
 // `tagmesh build-model`: a generic model from the contours of a dense study (contours ->
 // closed surface -> isotropic remeshing), with its quality.
 #include "Commands.h"
+#include "ProgressBar.h"
 
 #include "tagmesh/deformation/IsotropicRemeshing.h"
 #include "tagmesh/deformation/MeshIO.h"
@@ -51,6 +52,7 @@ void addBuildModelCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_flag("--json", a->json, "Print the summary as JSON");
   cmd->callback([a, &global]() {
     const auto t0 = std::chrono::steady_clock::now();
+    ProgressBar bar(global.quiet);
     const std::filesystem::path out(a->out);
     std::error_code ec;
     if (!out.parent_path().empty() && !std::filesystem::is_directory(out.parent_path(), ec))
@@ -58,8 +60,11 @@ void addBuildModelCommand(CLI::App& app, const GlobalOptions& global)
     const ContourColumns columns = a->mapping.empty() ? ContourColumns{} : readContourColumns(a->mapping);
     const auto slices = groupSliceContours(readExternalContours(a->contours, columns), a->frame, columns.roles);
     TriangleMesh surface;
+    bar.update("surface from contours", 0.05);
     contourStackSurface(slices, a->stack, surface.V, surface.F);
+    bar.update("remeshing", 0.3);
     const TriangleMesh model = isotropicRemesh(surface, a->remesh);
+    bar.update("quality", 0.95);
     const MeshTopology topo = meshTopology(model);
     if (!topo.closedManifold())
       throw Error("build-model: the remeshed surface is not a closed manifold (" + std::to_string(topo.boundaryEdges) +
@@ -80,6 +85,7 @@ void addBuildModelCommand(CLI::App& app, const GlobalOptions& global)
       summary["distance_to_reference_mm"] = {{"mean", d.mean}, {"mean_from_reference", back.mean}, {"hausdorff", d.hausdorff}};
     }
     writeTriangleMesh(model, out);
+    bar.finish();
     summary["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (global.quiet)
       return;
