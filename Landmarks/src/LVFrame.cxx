@@ -11,21 +11,6 @@
 namespace tagmesh {
 namespace {
 
-// Area centroid of a closed planar polyline (fan from the vertex mean).
-Eigen::Vector3d loopCentroid(const Eigen::MatrixX3d& P)
-{
-  const Eigen::Vector3d m = P.colwise().mean().transpose();
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  double area = 0;
-  for (Eigen::Index i = 0; i < P.rows(); ++i) {
-    const Eigen::Vector3d a = P.row(i).transpose(), b = P.row((i + 1) % P.rows()).transpose();
-    const double w = (a - m).cross(b - m).norm();
-    sum += w * (m + a + b) / 3.0;
-    area += w;
-  }
-  return area > 0 ? Eigen::Vector3d(sum / area) : m;
-}
-
 // Direction of the best-fit line through the points (largest principal axis).
 Eigen::Vector3d principalDirection(const std::vector<Eigen::Vector3d>& pts, Eigen::Vector3d& mean)
 {

@@ -15,23 +15,6 @@ Eigen::Vector3d mapDirection(const Eigen::Vector3d& d, const LVFrame& from, cons
   return (d.dot(from.reference) * to.reference + d.dot(from.side()) * to.side() + d.dot(from.axis) * to.axis).normalized();
 }
 
-Eigen::Vector3d mean(const Eigen::MatrixX3d& P) { return P.colwise().mean().transpose(); }
-
-// Area centroid of a closed planar polyline, as LVFrame uses for the axis.
-Eigen::Vector3d loopCentre(const Eigen::MatrixX3d& P)
-{
-  const Eigen::Vector3d m = mean(P);
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  double area = 0;
-  for (Eigen::Index i = 0; i < P.rows(); ++i) {
-    const Eigen::Vector3d a = P.row(i).transpose(), b = P.row((i + 1) % P.rows()).transpose();
-    const double w = (a - m).cross(b - m).norm();
-    sum += w * (m + a + b) / 3.0;
-    area += w;
-  }
-  return area > 0 ? Eigen::Vector3d(sum / area) : m;
-}
-
 // A piece of a cut: segments [first, first + count) of `c` (indices modulo its size).
 CutPolyline piece(const CutPolyline& c, int first, int count)
 {
@@ -142,8 +125,8 @@ LandmarkSet pairLandmarks(const std::vector<SliceContours>& slices, const Eigen:
         throw Error(where + ": the model's cut there has no cavity, the image has an endocardium");
       const CutPolyline* modelEpi = loops[0];
       const CutPolyline* modelEndo = loops.size() >= 2 ? loops[1] : nullptr;
-      const Eigen::Vector3d imageCentre = loopCentre(hasEndo ? s.endo : s.epi);
-      const Eigen::Vector3d modelCentre = loopCentre(hasEndo ? modelEndo->points : modelEpi->points);
+      const Eigen::Vector3d imageCentre = loopCentroid(hasEndo ? s.endo : s.epi);
+      const Eigen::Vector3d modelCentre = loopCentroid(hasEndo ? modelEndo->points : modelEpi->points);
       for (int pass = 0; pass < 2; ++pass) {
         const bool endo = pass == 0;
         if ((endo && !hasEndo) || (!endo && !hasEpi))

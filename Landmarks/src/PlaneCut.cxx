@@ -124,4 +124,18 @@ double enclosedArea(const Eigen::MatrixX3d& P, const Eigen::Vector3d& normal)
   return 0.5 * std::abs(sum.dot(normal.normalized()));
 }
 
+Eigen::Vector3d loopCentroid(const Eigen::MatrixX3d& P)
+{
+  const Eigen::Vector3d m = P.colwise().mean().transpose();
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double area = 0;
+  for (Eigen::Index i = 0; i < P.rows(); ++i) {
+    const Eigen::Vector3d a = P.row(i).transpose(), b = P.row((i + 1) % P.rows()).transpose();
+    const double w = (a - m).cross(b - m).norm();
+    sum += w * (m + a + b) / 3.0;
+    area += w;
+  }
+  return area > 0 ? Eigen::Vector3d(sum / area) : m;
+}
+
 } // namespace tagmesh

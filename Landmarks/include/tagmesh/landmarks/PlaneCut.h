@@ -26,5 +26,7 @@ std::vector<CutPolyline> cutByPlane(const Eigen::MatrixX3d& V, const Eigen::Matr
 
 /// Area enclosed by a closed polyline, projected on the plane of `normal`.
 double enclosedArea(const Eigen::MatrixX3d& points, const Eigen::Vector3d& normal);
+/// Area centroid of a closed, nearly planar polyline (triangle fan from its vertex mean).
+Eigen::Vector3d loopCentroid(const Eigen::MatrixX3d& points);
 
 } // namespace tagmesh

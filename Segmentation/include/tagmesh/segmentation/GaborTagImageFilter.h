@@ -7,21 +7,19 @@
 #include "tagmesh/segmentation/Error.h"
 #include "tagmesh/segmentation/ItkTagImageConversion.h"
 
-#include <itkImageToImageFilter.h>
-
 namespace tagmesh {
 
 template <typename TInputImage, typename TOutputImage = itk::Image<float, 2>>
-class GaborTagImageFilter : public itk::ImageToImageFilter<TInputImage, TOutputImage>
+class GaborTagImageFilter : public WholeSliceImageFilter<TInputImage, TOutputImage>
 {
 public:
   ITK_DISALLOW_COPY_AND_MOVE(GaborTagImageFilter);
   using Self = GaborTagImageFilter;
-  using Superclass = itk::ImageToImageFilter<TInputImage, TOutputImage>;
+  using Superclass = WholeSliceImageFilter<TInputImage, TOutputImage>;
   using Pointer = itk::SmartPointer<Self>;
   using ConstPointer = itk::SmartPointer<const Self>;
   itkNewMacro(Self);
-  itkTypeMacro(GaborTagImageFilter, ImageToImageFilter);
+  itkTypeMacro(GaborTagImageFilter, WholeSliceImageFilter);
 
   /// Distance between tag lines, mm.
   itkSetMacro(TagSpacing, double);
@@ -54,19 +52,6 @@ protected:
       this->SetNthOutput(i, this->MakeOutput(i));
   }
   ~GaborTagImageFilter() override = default;
-
-  // The filter works in the Fourier domain: it needs the whole slice.
-  void GenerateInputRequestedRegion() override
-  {
-    Superclass::GenerateInputRequestedRegion();
-    if (auto* input = const_cast<TInputImage*>(this->GetInput()))
-      input->SetRequestedRegionToLargestPossibleRegion();
-  }
-  void EnlargeOutputRequestedRegion(itk::DataObject* output) override
-  {
-    Superclass::EnlargeOutputRequestedRegion(output);
-    output->SetRequestedRegionToLargestPossibleRegion();
-  }
 
   void GenerateData() override
   {

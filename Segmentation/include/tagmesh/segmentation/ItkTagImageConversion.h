@@ -1,12 +1,13 @@
 #pragma once
-// Shared by the ITK filter classes of tag analysis: 2D ITK images to and from FloatImage, and
-// a tag family given in millimetres to one in pixels. Pulls in ITK headers, so only ITK
+// Shared by the ITK filter classes of tag analysis: 2D ITK images to and from FloatImage,
+// the pixel size, and their whole-slice base class. Pulls in ITK headers, so only ITK
 // pipeline code includes it; the library itself never does.
 #include "tagmesh/segmentation/GaborFilterBank.h"
 
 #include <itkImage.h>
 #include <itkImageRegionConstIterator.h>
 #include <itkImageRegionIterator.h>
+#include <itkImageToImageFilter.h>
 
 #include <cmath>
 
@@ -47,5 +48,31 @@ double squarePixelSize(const TImage* image)
   const auto s = image->GetSpacing();
   return std::abs(s[0] - s[1]) <= 0.01 * std::max(s[0], s[1]) ? 0.5 * (s[0] + s[1]) : 0.0;
 }
+
+/// Base of filters that work in the Fourier domain: they need the whole slice in and give
+/// the whole slice out, whatever region downstream asks for.
+template <typename TInputImage, typename TOutputImage>
+class WholeSliceImageFilter : public itk::ImageToImageFilter<TInputImage, TOutputImage>
+{
+public:
+  ITK_DISALLOW_COPY_AND_MOVE(WholeSliceImageFilter);
+  using Superclass = itk::ImageToImageFilter<TInputImage, TOutputImage>;
+  itkTypeMacro(WholeSliceImageFilter, ImageToImageFilter);
+
+protected:
+  WholeSliceImageFilter() = default;
+  ~WholeSliceImageFilter() override = default;
+  void GenerateInputRequestedRegion() override
+  {
+    Superclass::GenerateInputRequestedRegion();
+    if (auto* input = const_cast<TInputImage*>(this->GetInput()))
+      input->SetRequestedRegionToLargestPossibleRegion();
+  }
+  void EnlargeOutputRequestedRegion(itk::DataObject* output) override
+  {
+    Superclass::EnlargeOutputRequestedRegion(output);
+    output->SetRequestedRegionToLargestPossibleRegion();
+  }
+};
 
 } // namespace tagmesh

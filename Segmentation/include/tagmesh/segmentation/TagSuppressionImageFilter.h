@@ -7,21 +7,19 @@
 #include "tagmesh/segmentation/ItkTagImageConversion.h"
 #include "tagmesh/segmentation/TagSuppression.h"
 
-#include <itkImageToImageFilter.h>
-
 namespace tagmesh {
 
 template <typename TInputImage, typename TOutputImage = itk::Image<float, 2>>
-class TagSuppressionImageFilter : public itk::ImageToImageFilter<TInputImage, TOutputImage>
+class TagSuppressionImageFilter : public WholeSliceImageFilter<TInputImage, TOutputImage>
 {
 public:
   ITK_DISALLOW_COPY_AND_MOVE(TagSuppressionImageFilter);
   using Self = TagSuppressionImageFilter;
-  using Superclass = itk::ImageToImageFilter<TInputImage, TOutputImage>;
+  using Superclass = WholeSliceImageFilter<TInputImage, TOutputImage>;
   using Pointer = itk::SmartPointer<Self>;
   using ConstPointer = itk::SmartPointer<const Self>;
   itkNewMacro(Self);
-  itkTypeMacro(TagSuppressionImageFilter, ImageToImageFilter);
+  itkTypeMacro(TagSuppressionImageFilter, WholeSliceImageFilter);
 
   /// Adds a family of tag lines: spacing in mm, line direction in degrees.
   void AddTagFamily(double spacingMm, double angleDeg)
@@ -41,18 +39,6 @@ public:
 protected:
   TagSuppressionImageFilter() = default;
   ~TagSuppressionImageFilter() override = default;
-
-  void GenerateInputRequestedRegion() override
-  {
-    Superclass::GenerateInputRequestedRegion();
-    if (auto* input = const_cast<TInputImage*>(this->GetInput()))
-      input->SetRequestedRegionToLargestPossibleRegion();
-  }
-  void EnlargeOutputRequestedRegion(itk::DataObject* output) override
-  {
-    Superclass::EnlargeOutputRequestedRegion(output);
-    output->SetRequestedRegionToLargestPossibleRegion();
-  }
 
   void GenerateData() override
   {
