@@ -6,6 +6,40 @@
 #include <cmath>
 
 namespace tagmesh {
+namespace {
+
+// Drops the points of each curve beyond the line through a and b (away from the apex) and
+// ends the curve where it crosses that line.
+void cutAtBaseLine(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& apexDirection,
+                   ShortAxisBoundary& boundary)
+{
+  Eigen::Vector2d n(-(b - a).y(), (b - a).x()); // normal of the base line
+  if (n.norm() < 1e-9)
+    return;
+  n.normalize();
+  if (n.dot(apexDirection) > 0)
+    n = -n; // towards the base side
+  auto beyond = [&](const Eigen::Vector2d& p) { return (p - a).dot(n); };
+  for (Contour2D* c : {&boundary.endo, &boundary.epi}) {
+    auto& P = c->points;
+    for (int end = 0; end < 2 && P.size() >= 3; ++end) {
+      if (end == 1)
+        std::reverse(P.begin(), P.end());
+      std::size_t k = 0;
+      while (k + 2 < P.size() && beyond(P[k + 1]) > 0)
+        ++k;
+      if (beyond(P[k]) > 0 && beyond(P[k + 1]) <= 0) {
+        const double t = beyond(P[k]) / (beyond(P[k]) - beyond(P[k + 1]));
+        P[k] = P[k] + t * (P[k + 1] - P[k]);
+        P.erase(P.begin(), P.begin() + static_cast<std::ptrdiff_t>(k));
+      }
+      if (end == 1)
+        std::reverse(P.begin(), P.end());
+    }
+  }
+}
+
+} // namespace
 
 ShortAxisBoundary longAxisBoundary(const FloatImage& detagged, const Eigen::Vector2d& centre,
                                    const Eigen::Vector2d& apexDirection, double pixelMm,
@@ -48,6 +82,10 @@ ShortAxisBoundary longAxisBoundary(const FloatImage& detagged, const Eigen::Vect
   trim(b.endo);
   trim(b.epi);
   b.rayWallLevels = std::vector<double>(b.rayWallLevels.begin() + lo, b.rayWallLevels.begin() + hi + 1);
+  // Rays leave the wall obliquely near the base, so the epicardium's last ray ends beyond the
+  // base: cut both curves at the base line through the endocardium's ends (the annulus).
+  if (b.endo.points.size() >= 2)
+    cutAtBaseLine(b.endo.points.front(), b.endo.points.back(), apexDirection, b);
   return b;
 }
 
