@@ -1,0 +1,88 @@
+// `tagmesh fit`: from a tMRI study (or contours) to the fitted LV surface, every stage
+// written.
+#include "Commands.h"
+#include "FitPipeline.h"
+#include "ProgressBar.h"
+
+#include "tagmesh/segmentation/CsvTable.h"
+#include "tagmesh/segmentation/Error.h"
+
+#include <iostream>
+
+namespace tagmesh::app {
+
+void printFitSummary(const nlohmann::json& s, const std::string& out)
+{
+  const auto& q = s["quality"];
+  std::cout << "fitted " << s["landmarks"].get<std::size_t>() << " landmarks at frame " << s["frame"].get<int>()
+            << " -> " << out << "/fitted.vtp\n"
+            << "  landmark residual max " << formatNumber(s["landmark_residual_mm"]["max"].get<double>(), 4)
+            << " mm; radius ratio mean " << formatNumber(q["mean"].get<double>(), 3) << ", min "
+            << formatNumber(q["min"].get<double>(), 3) << " (TPS baseline "
+            << formatNumber(s["tps"]["quality"]["mean"].get<double>(), 3) << ")\n";
+  if (s.contains("distance_to_truth_mm")) {
+    const auto& d = s["distance_to_truth_mm"];
+    const auto& b = s["tps"]["distance_to_truth_mm"];
+    std::cout << "  distance to the true surface: mean " << formatNumber(d["mean"].get<double>(), 3) << " mm, Hausdorff "
+              << formatNumber(d["hausdorff"].get<double>(), 2) << " mm (TPS baseline "
+              << formatNumber(b["mean"].get<double>(), 3) << " / " << formatNumber(b["hausdorff"].get<double>(), 2)
+              << " mm)\n";
+  }
+  std::cout << "  seconds:";
+  for (const auto& [stage, t] : s["seconds"].items())
+    std::cout << " " << stage << " " << formatNumber(t.get<double>(), 3);
+  std::cout << "\n";
+}
+
+void addFitCommand(CLI::App& app, const GlobalOptions& global)
+{
+  auto* cmd = app.add_subcommand("fit", "Fit the generic LV model to a tMRI study: segmentation, landmarks, global\n"
+                                        "similarity, LSO, LSD, LSO (and the TPS baseline); writes every stage\n"
+                                        "Example: tagmesh fit ExampleData/study -o fit");
+  struct Args {
+    std::string study, contours, model, out, truth;
+    int frame = -1;
+    bool keepModelMesh = false, json = false;
+    FitRequest request;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("study", a->study, "DICOM folder, study.json, or a folder holding study.json");
+  cmd->add_option("--contours", a->contours, "contours.csv to fit instead of segmenting a study");
+  cmd->add_option("--model", a->model, "Generic model (default: ExampleData/lv_model.vtp)");
+  cmd->add_option("-o,--output", a->out, "Output folder")->required();
+  cmd->add_option("--frame", a->frame, "Frame to fit (default: end-diastole; with --contours 0)");
+  cmd->add_option("--truth", a->truth, "A true surface to score the fit against (e.g. truth/surface_f00.vtp)");
+  cmd->add_flag("--keep-model-mesh", a->keepModelMesh, "Do not remesh a generic model of poor triangle quality");
+  cmd->add_option("--sa-points", a->request.landmarks.shortAxisPoints, "Landmarks per short-axis contour")
+      ->check(CLI::Range(3, 10000))
+      ->capture_default_str();
+  cmd->add_option("--la-points", a->request.landmarks.longAxisPoints, "Landmarks per long-axis contour")
+      ->check(CLI::Range(2, 10000))
+      ->capture_default_str();
+  cmd->add_flag("--json", a->json, "Print the summary as JSON");
+  cmd->callback([a, &global]() {
+    if (a->study.empty() == a->contours.empty())
+      throw Error("fit: give either a study or --contours");
+    FitRequest r = a->request;
+    r.study = a->study;
+    r.contours = a->contours;
+    r.model = a->model.empty() ? exampleDataDir() / "lv_model.vtp" : std::filesystem::path(a->model);
+    r.truth = a->truth;
+    if (a->frame >= 0)
+      r.frame = a->frame;
+    r.remeshModel = !a->keepModelMesh;
+    ProgressBar bar(global.quiet);
+    OutputStage stage(a->out);
+    const nlohmann::json s = runFit(r, stage, [&](double f, const std::string& w) { bar.update(w, f); });
+    stage.commit();
+    bar.finish();
+    if (global.quiet)
+      return;
+    if (a->json)
+      std::cout << s.dump(2) << "\n";
+    else
+      printFitSummary(s, a->out);
+  });
+}
+
+} // namespace tagmesh::app

@@ -1,0 +1,37 @@
+#pragma once
+// The whole method for one frame, shared by `tagmesh fit` and `tagmesh demo`: segmentation
+// (or given contours) -> landmarks -> global similarity, LSO, LSD, LSO; the thin-plate-spline
+// baseline on the same landmarks; every intermediate written into an output stage, and a
+// summary (stage times, residuals, quality, and the distance to a true surface when known).
+#include "tagmesh/deformation/SurfaceFit.h"
+#include "tagmesh/landmarks/LandmarkPairing.h"
+#include "tagmesh/segmentation/OutputStage.h"
+#include "tagmesh/segmentation/SegmentStudy.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+
+namespace tagmesh::app {
+
+struct FitRequest {
+  std::filesystem::path study;    ///< a study to segment, or empty when `contours` is given
+  std::filesystem::path contours; ///< contours.csv (or a mapped table) instead of a study
+  std::filesystem::path model;    ///< the generic model
+  std::filesystem::path truth;    ///< a true surface to score against, or empty
+  std::optional<int> frame;       ///< default: the study's end-diastolic frame (contours: 0)
+  bool remeshModel = true;        ///< isotropic remeshing of a model whose mean radius ratio < 0.9
+  SegmentationOptions segmentation;
+  LandmarkOptions landmarks;
+  SurfaceFitOptions fit;
+};
+
+/// Runs the request, writing into `stage`; returns the summary (also written as
+/// summary.json). `progress(fraction, what)`.
+nlohmann::json runFit(const FitRequest& request, OutputStage& stage,
+                      const std::function<void(double, const std::string&)>& progress);
+
+} // namespace tagmesh::app

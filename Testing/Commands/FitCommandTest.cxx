@@ -1,0 +1,102 @@
+// `tagmesh fit` and `tagmesh demo`: every stage written, the fit scored against the phantom's
+// true surface, and a failure in a late stage that leaves nothing behind.
+#include "tagmesh/deformation/MeshIO.h"
+#include "tagmesh/segmentation/LandmarkTable.h"
+#include "tagmesh/test/TestSupport.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+namespace fs = std::filesystem;
+using namespace tagmesh;
+
+namespace {
+
+const fs::path kData = fs::path(TAGMESH_SOURCE_DIR) / "ExampleData";
+
+nlohmann::json readJson(const fs::path& p)
+{
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+} // namespace
+
+TEST(FitCommand, TrueContoursFitTheTrueSurface)
+{
+  // The fit alone (contours given): ExampleData's true end-diastolic contours.
+  const fs::path out = test::tempDir("fit-contours");
+  const auto r = test::runTagmesh("fit --contours " + (kData / "study/truth/contours.csv").string() + " --truth " +
+                                  (kData / "study/truth/surface_f00.vtp").string() + " -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (const char* f : {"model_remeshed.vtp", "landmarks.csv", "landmarks_image.vtp", "landmarks_model.vtp",
+                        "pass1.vtp", "global.vtp", "lsd.vtp", "fitted.vtp", "tps.vtp", "summary.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const auto s = readJson(out / "summary.json");
+  EXPECT_EQ(s["landmarks"], 274);
+  EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 0.1);
+  EXPECT_LE(s["distance_to_truth_mm"]["mean"].get<double>(), 0.7);
+  EXPECT_LE(s["distance_to_truth_mm"]["hausdorff"].get<double>(), 3.0);
+  EXPECT_GE(s["quality"]["mean"].get<double>(), 0.9);
+  EXPECT_GT(s["quality"]["mean"].get<double>(), s["tps"]["quality"]["mean"].get<double>());
+  EXPECT_EQ(readTriangleMesh(out / "fitted.vtp").V.rows(), s["model"]["fitted_vertices"].get<long>());
+}
+
+TEST(FitCommand, DemoSegmentsAndFitsExampleData)
+{
+  // The whole pipeline from the images. Acceptance figures that hold today; docs/fit.md has
+  // the ones that do not yet (Hausdorff, distance against TPS).
+  const fs::path out = test::tempDir("demo");
+  const auto r = test::runTagmesh("demo -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto s = readJson(out / "summary.json");
+  EXPECT_LE(s["distance_to_truth_mm"]["mean"].get<double>(), 0.7);
+  EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 0.1);
+  EXPECT_GE(s["quality"]["mean"].get<double>(), 0.9);
+  EXPECT_GT(s["quality"]["mean"].get<double>(), s["tps"]["quality"]["mean"].get<double>());
+  EXPECT_TRUE(fs::exists(out / "contours.csv"));
+  EXPECT_TRUE(fs::exists(out / "markers.vtp"));
+  EXPECT_TRUE(fs::exists(out / "slices/SA04_f00.png"));
+  EXPECT_TRUE(fs::exists(out / "slices/LA01_f07.png"));
+}
+
+TEST(FitCommand, FailureInALateStageLeavesNoOutput)
+{
+  // Contours read and model read fine; landmark pairing fails (the model is a closed box with
+  // no cavity): the output folder must not appear.
+  const fs::path dir = test::tempDir("fit-late-failure");
+  fs::create_directories(dir);
+  TriangleMesh box;
+  box.V.resize(8, 3);
+  box.V << 0, 0, 0, 50, 0, 0, 50, 50, 0, 0, 50, 0, 0, 0, 90, 50, 0, 90, 50, 50, 90, 0, 50, 90;
+  box.F.resize(12, 3);
+  box.F << 0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 1, 2, 6, 1, 6, 5, 2, 3, 7, 2, 7, 6, 3, 0, 4, 3, 4, 7;
+  writeTriangleMesh(box, dir / "box.vtp");
+  const fs::path out = dir / "out";
+  const auto r = test::runTagmesh("fit --contours " + (kData / "study/truth/contours.csv").string() + " --model " +
+                                  (dir / "box.vtp").string() + " -o " + out.string());
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("model"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  const auto both = test::runTagmesh("fit " + (kData / "study").string() + " --contours x.csv -o " + out.string());
+  EXPECT_EQ(both.exitCode, 2);
+  EXPECT_NE(both.err.find("either a study or --contours"), std::string::npos) << both.err;
+}
+
+TEST(FitCommand, TheOriginalMethodsModelFits)
+{
+  const fs::path model = fs::path(TAGMESH_SHARED_DATA_DIR) / "LV_boundary.vtk";
+  if (!fs::exists(model))
+    GTEST_SKIP() << model << " is absent (../shared/data is not part of a user's clone)";
+  const fs::path out = test::tempDir("fit-paper-model");
+  const auto r = test::runTagmesh("fit --contours " + (kData / "study/truth/contours.csv").string() + " --truth " +
+                                  (kData / "study/truth/surface_f00.vtp").string() + " --model " + model.string() +
+                                  " -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto s = readJson(out / "summary.json");
+  EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 0.1);
+  EXPECT_LE(s["distance_to_truth_mm"]["mean"].get<double>(), 0.7);
+}
