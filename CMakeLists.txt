@@ -34,6 +34,7 @@ install(FILES ${PROJECT_BINARY_DIR}/include/tagmesh/segmentation/Version.h
 if(TAGMESH_BUILD_TESTING)
   enable_testing()
   find_package(GTest REQUIRED)
+  find_package(EXPAT REQUIRED) # tests read .feb files back with an XML parser
   include(GoogleTest)
 endif()
 

@@ -1,18 +1,24 @@
 #include "FitPipeline.h"
 
+#include "tagmesh/deformation/FemExport.h"
 #include "tagmesh/deformation/IsotropicRemeshing.h"
 #include "tagmesh/deformation/LandmarkEmbedding.h"
 #include "tagmesh/deformation/MeshIO.h"
 #include "tagmesh/deformation/SurfaceDistance.h"
+#include "tagmesh/deformation/TetEmbedding.h"
 #include "tagmesh/deformation/ThinPlateSpline.h"
 #include "tagmesh/deformation/TriangleQuality.h"
 #include "tagmesh/landmarks/LandmarkPointSets.h"
+#include "tagmesh/landmarks/LVFrame.h"
+#include "tagmesh/segmentation/CsvTable.h"
+#include "tagmesh/segmentation/PointSetVtp.h"
 #include "tagmesh/segmentation/Error.h"
 #include "tagmesh/segmentation/MarkerTable.h"
 #include "tagmesh/segmentation/Study.h"
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 
 namespace tagmesh::app {
 namespace {
@@ -35,6 +41,68 @@ nlohmann::json distanceJson(const TriangleMesh& fitted, const TriangleMesh& trut
           {"hausdorff", std::max(a.hausdorff, b.hausdorff)}};
 }
 
+// Material markers of every frame embedded by their end-diastolic (material) position in the
+// tet mesh and on the fitted surface: markers_fem.csv and markers_fem.vtp, one row per marker
+// row. Returns the summary of the embedding.
+nlohmann::json embedMarkers(const std::vector<MarkerPoint>& markers, int edFrame, const TetMesh& tets,
+                            const TriangleMesh& surface, OutputStage& stage)
+{
+  std::map<long, Eigen::Vector3d> ed;
+  for (const MarkerPoint& m : markers)
+    if (m.frame == edFrame)
+      ed[m.id] = m.x;
+  Eigen::MatrixX3d P(static_cast<Eigen::Index>(ed.size()), 3);
+  std::vector<long> ids;
+  for (const auto& [id, x] : ed) {
+    P.row(static_cast<Eigen::Index>(ids.size())) = x.transpose();
+    ids.push_back(id);
+  }
+  const std::vector<TetPoint> inTet = embedInTets(tets, P);
+  const std::vector<SurfacePoint> onSurface = embedOnSurface(P, surface);
+  const Eigen::MatrixX3d closest = surfacePointPositions(onSurface, surface);
+  std::map<long, std::size_t> row;
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    row[ids[k]] = k;
+  CsvTable t({"id", "slice", "frame", "i", "j", "kind", "x", "y", "z", "tet", "b0", "b1", "b2", "b3", "triangle",
+              "bary_u", "bary_v", "surface_distance"});
+  std::vector<Eigen::Vector3d> pts;
+  std::vector<IntPointArray> arrays{{"id", {}}, {"frame", {}}, {"tet", {}}, {"triangle", {}}};
+  int outside = 0, noEd = 0;
+  double farthest = 0;
+  for (const MarkerPoint& m : markers) {
+    const auto it = row.find(m.id);
+    TetPoint tp;
+    SurfacePoint sp;
+    double dist = -1;
+    if (it != row.end()) {
+      tp = inTet[it->second];
+      sp = onSurface[it->second];
+      dist = (closest.row(static_cast<Eigen::Index>(it->second)) - P.row(static_cast<Eigen::Index>(it->second))).norm();
+    }
+    t.addRow({std::to_string(m.id), m.slice, std::to_string(m.frame), std::to_string(m.i), std::to_string(m.j), m.kind,
+              formatNumber(m.x.x(), 4), formatNumber(m.x.y(), 4), formatNumber(m.x.z(), 4), std::to_string(tp.tet),
+              formatNumber(tp.bary[0], 9), formatNumber(tp.bary[1], 9), formatNumber(tp.bary[2], 9),
+              formatNumber(tp.bary[3], 9), std::to_string(sp.triangle), formatNumber(sp.u, 9), formatNumber(sp.v, 9),
+              formatNumber(dist, 4)});
+    pts.push_back(m.x);
+    arrays[0].values.push_back(m.id);
+    arrays[1].values.push_back(m.frame);
+    arrays[2].values.push_back(tp.tet);
+    arrays[3].values.push_back(sp.triangle);
+  }
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    if (inTet[k].tet < 0) {
+      ++outside;
+      farthest = std::max(farthest, inTet[k].outside);
+    }
+  for (const MarkerPoint& m : markers)
+    noEd += !ed.count(m.id) && m.frame != edFrame;
+  t.write(stage.path("markers_fem.csv"));
+  writePointSetVtp(stage.path("markers_fem.vtp"), pts, arrays);
+  return {{"ids", ids.size()}, {"rows", markers.size()}, {"inside_tets", ids.size() - outside},
+          {"outside_tets", outside}, {"farthest_outside_mm", farthest}, {"rows_without_ed_position", noEd}};
+}
+
 } // namespace
 
 nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
@@ -50,6 +118,8 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
 
   // Contours of the fitted frame.
   std::vector<ContourPoint> contours;
+  std::vector<MarkerPoint> markers;
+  int edFrame = 0;
   int frame = r.frame.value_or(0);
   if (!r.study.empty()) {
     auto t = std::chrono::steady_clock::now();
@@ -61,6 +131,8 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
     const StudySegmentation seg = segmentStudy(study, r.segmentation,
                                                [&](double f, const std::string& what) { report(0.05 + 0.6 * f, what); });
     contours = seg.contours;
+    markers = seg.markers;
+    edFrame = seg.endDiastolicFrame;
     writeContours(seg.contours, stage.path("contours.csv"));
     writeMarkers(seg.markers, stage.path("markers.csv"));
     writeMarkersVtp(seg.markers, stage.path("markers.vtp"));
@@ -125,6 +197,29 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   seconds["tps"] = since(t);
   writeTriangleMesh(tps, stage.path("tps.vtp"));
   summary["tps"] = {{"quality", qualityJson(tps)}};
+
+  // FEM export: tetrahedra of the fitted myocardium, its surfaces, the markers embedded.
+  if (r.fem) {
+    report(0.88, "tetrahedra");
+    t = std::chrono::steady_clock::now();
+    const TetMesh tets = tetrahedralize(fit.fitted, r.tets);
+    const TetQuality tq = tetQuality(tets);
+    const LVFrame lv = modelLVFrame(fit.fitted.V, fit.fitted.F);
+    const auto surfaces = lvSurfaces(tets, lv.axis, lv.base, lv.length);
+    writeTetMeshVtu(tets, stage.path("myocardium.vtu"));
+    writeFebio(tets, surfaces, stage.path("myocardium.feb"));
+    nlohmann::json fem = {{"nodes", tets.V.rows()}, {"tetrahedra", tets.T.rows()},
+                          {"min_dihedral_deg", tq.minDihedralDeg}, {"max_dihedral_deg", tq.maxDihedralDeg},
+                          {"max_radius_edge_ratio", tq.maxRadiusEdgeRatio},
+                          {"mean_radius_edge_ratio", tq.meanRadiusEdgeRatio}, {"inverted", tq.inverted},
+                          {"volume_ml", tq.volume / 1000}};
+    for (const auto& [name, F] : surfaces)
+      fem["surface_facets"][name] = F.rows();
+    if (!markers.empty())
+      fem["markers"] = embedMarkers(markers, edFrame, tets, fit.fitted, stage);
+    seconds["fem"] = since(t);
+    summary["fem"] = fem;
+  }
 
   if (!r.truth.empty()) {
     report(0.9, "scoring");

@@ -1,9 +1,11 @@
 #pragma once
 // The whole method for one frame, shared by `tagmesh fit` and `tagmesh demo`: segmentation
 // (or given contours) -> landmarks -> global similarity, LSO, LSD, LSO; the thin-plate-spline
-// baseline on the same landmarks; every intermediate written into an output stage, and a
+// baseline on the same landmarks; the FEM mesh (tetrahedra, .vtu, .feb) with the material
+// markers embedded; every intermediate written into an output stage, and a
 // summary (stage times, residuals, quality, and the distance to a true surface when known).
 #include "tagmesh/deformation/SurfaceFit.h"
+#include "tagmesh/deformation/TetMeshing.h"
 #include "tagmesh/landmarks/LandmarkPairing.h"
 #include "tagmesh/segmentation/OutputStage.h"
 #include "tagmesh/segmentation/SegmentStudy.h"
@@ -27,6 +29,8 @@ struct FitRequest {
   SegmentationOptions segmentation;
   LandmarkOptions landmarks;
   SurfaceFitOptions fit;
+  bool fem = true;                ///< tetrahedra, .vtu, .feb and the markers embedded in them
+  TetMeshOptions tets;
 };
 
 /// Runs the request, writing into `stage`; returns the summary (also written as

@@ -11,7 +11,7 @@ PACKAGES=(
   libeigen3-dev libsuitesparse-dev libopenblas0-pthread
   libcgal-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libcli11-dev nlohmann-json3-dev
+  libcli11-dev nlohmann-json3-dev libexpat1-dev
   xvfb xauth time
 )
 
