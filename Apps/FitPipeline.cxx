@@ -48,9 +48,12 @@ nlohmann::json embedMarkers(const std::vector<MarkerPoint>& markers, int edFrame
                             const TriangleMesh& surface, OutputStage& stage)
 {
   std::map<long, Eigen::Vector3d> ed;
+  std::map<long, std::string> kind;
   for (const MarkerPoint& m : markers)
-    if (m.frame == edFrame)
+    if (m.frame == edFrame) {
       ed[m.id] = m.x;
+      kind[m.id] = m.kind;
+    }
   Eigen::MatrixX3d P(static_cast<Eigen::Index>(ed.size()), 3);
   std::vector<long> ids;
   for (const auto& [id, x] : ed) {
@@ -67,7 +70,7 @@ nlohmann::json embedMarkers(const std::vector<MarkerPoint>& markers, int edFrame
               "bary_u", "bary_v", "surface_distance"});
   std::vector<Eigen::Vector3d> pts;
   std::vector<IntPointArray> arrays{{"id", {}}, {"frame", {}}, {"tet", {}}, {"triangle", {}}};
-  int outside = 0, noEd = 0;
+  int outside = 0, noEd = 0, gridIds = 0, gridOutside = 0;
   double farthest = 0;
   for (const MarkerPoint& m : markers) {
     const auto it = row.find(m.id);
@@ -90,17 +93,22 @@ nlohmann::json embedMarkers(const std::vector<MarkerPoint>& markers, int edFrame
     arrays[2].values.push_back(tp.tet);
     arrays[3].values.push_back(sp.triangle);
   }
-  for (std::size_t k = 0; k < ids.size(); ++k)
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const bool grid = kind[ids[k]] == "grid";
+    gridIds += grid;
     if (inTet[k].tet < 0) {
       ++outside;
+      gridOutside += grid;
       farthest = std::max(farthest, inTet[k].outside);
     }
+  }
   for (const MarkerPoint& m : markers)
     noEd += !ed.count(m.id) && m.frame != edFrame;
   t.write(stage.path("markers_fem.csv"));
   writePointSetVtp(stage.path("markers_fem.vtp"), pts, arrays);
   return {{"ids", ids.size()}, {"rows", markers.size()}, {"inside_tets", ids.size() - outside},
-          {"outside_tets", outside}, {"farthest_outside_mm", farthest}, {"rows_without_ed_position", noEd}};
+          {"outside_tets", outside}, {"grid_ids", gridIds}, {"grid_outside_tets", gridOutside},
+          {"farthest_outside_mm", farthest}, {"rows_without_ed_position", noEd}};
 }
 
 } // namespace

@@ -2,6 +2,7 @@
 // true surface, and a failure in a late stage that leaves nothing behind.
 #include "tagmesh/deformation/MeshIO.h"
 #include "tagmesh/segmentation/LandmarkTable.h"
+#include "tagmesh/segmentation/MarkerTable.h"
 #include "tagmesh/test/TestSupport.h"
 
 #include <gtest/gtest.h>
@@ -60,6 +61,22 @@ TEST(FitCommand, DemoSegmentsAndFitsExampleData)
   EXPECT_TRUE(fs::exists(out / "markers.vtp"));
   EXPECT_TRUE(fs::exists(out / "slices/SA04_f00.png"));
   EXPECT_TRUE(fs::exists(out / "slices/LA01_f07.png"));
+  // FEM export: valid tetrahedra of about the true myocardial volume (141.2 mL), every marker
+  // row embedded or reported.
+  const auto& fem = s["fem"];
+  EXPECT_EQ(fem["inverted"], 0);
+  EXPECT_GE(fem["min_dihedral_deg"].get<double>(), 5.0);
+  EXPECT_NEAR(fem["volume_ml"].get<double>(), 141.2, 0.05 * 141.2);
+  for (const char* surface : {"endo", "epi", "base"})
+    EXPECT_GT(fem["surface_facets"][surface].get<int>(), 100) << surface;
+  const auto& m = fem["markers"];
+  EXPECT_EQ(m["rows"].get<std::size_t>(), readMarkers(out / "markers.csv").size());
+  EXPECT_EQ(m["rows_without_ed_position"], 0);
+  EXPECT_GE(m["grid_ids"].get<int>() - m["grid_outside_tets"].get<int>(), 0.8 * m["grid_ids"].get<int>());
+  EXPECT_TRUE(fs::exists(out / "myocardium.vtu"));
+  EXPECT_TRUE(fs::exists(out / "myocardium.feb"));
+  EXPECT_TRUE(fs::exists(out / "markers_fem.csv"));
+  EXPECT_TRUE(fs::exists(out / "markers_fem.vtp"));
 }
 
 TEST(FitCommand, FailureInALateStageLeavesNoOutput)
