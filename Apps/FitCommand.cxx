@@ -28,6 +28,17 @@ void printFitSummary(const nlohmann::json& s, const std::string& out)
               << formatNumber(b["mean"].get<double>(), 3) << " / " << formatNumber(b["hausdorff"].get<double>(), 2)
               << " mm)\n";
   }
+  if (s.contains("fem")) {
+    const auto& f = s["fem"];
+    std::cout << "  FEM mesh: " << f["tetrahedra"].get<long>() << " tetrahedra, " << f["nodes"].get<long>()
+              << " nodes, min dihedral " << formatNumber(f["min_dihedral_deg"].get<double>(), 1)
+              << " deg, max radius-edge ratio " << formatNumber(f["max_radius_edge_ratio"].get<double>(), 2) << ", "
+              << formatNumber(f["volume_ml"].get<double>(), 1) << " mL -> " << out << "/myocardium.vtu, .feb\n";
+    if (f.contains("markers"))
+      std::cout << "  markers: " << f["markers"]["inside_tets"].get<long>() << " of " << f["markers"]["ids"].get<long>()
+                << " inside the tetrahedra (" << f["markers"]["outside_tets"].get<long>()
+                << " outside, reported in markers_fem.csv with tet -1)\n";
+  }
   std::cout << "  seconds:";
   for (const auto& [stage, t] : s["seconds"].items())
     std::cout << " " << stage << " " << formatNumber(t.get<double>(), 3);
@@ -42,7 +53,7 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
   struct Args {
     std::string study, contours, model, out, truth;
     int frame = -1;
-    bool keepModelMesh = false, json = false;
+    bool keepModelMesh = false, noFem = false, json = false;
     FitRequest request;
   };
   auto a = std::make_shared<Args>();
@@ -59,6 +70,16 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("--la-points", a->request.landmarks.longAxisPoints, "Landmarks per long-axis contour")
       ->check(CLI::Range(2, 10000))
       ->capture_default_str();
+  cmd->add_option("--cell-size", a->request.tets.cellSize, "FEM mesh: largest tetrahedron circumradius, mm")
+      ->check(CLI::Range(0.5, 50.0))
+      ->capture_default_str();
+  cmd->add_option("--facet-size", a->request.tets.facetSize, "FEM mesh: boundary triangle size, mm")
+      ->check(CLI::Range(0.5, 50.0))
+      ->capture_default_str();
+  cmd->add_option("--facet-distance", a->request.tets.facetDistance, "FEM mesh: boundary to fitted surface, mm")
+      ->check(CLI::Range(0.01, 5.0))
+      ->capture_default_str();
+  cmd->add_flag("--no-fem", a->noFem, "Do not build the tetrahedral FEM mesh");
   cmd->add_flag("--json", a->json, "Print the summary as JSON");
   cmd->callback([a, &global]() {
     if (a->study.empty() == a->contours.empty())
@@ -71,6 +92,7 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
     if (a->frame >= 0)
       r.frame = a->frame;
     r.remeshModel = !a->keepModelMesh;
+    r.fem = !a->noFem;
     ProgressBar bar(global.quiet);
     OutputStage stage(a->out);
     const nlohmann::json s = runFit(r, stage, [&](double f, const std::string& w) { bar.update(w, f); });
