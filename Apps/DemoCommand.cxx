@@ -1,13 +1,12 @@
 // `tagmesh demo`: `tagmesh fit` on ExampleData's study with the generic model, scored against
 // the phantom's true surface, with pictures of every slice at end-diastole and end-systole
-// (the contours and markers found) and a summary printed at the end.
+// (the contours and markers found), report.html and a summary printed at the end.
 #include "Commands.h"
 #include "FitPipeline.h"
 #include "ProgressBar.h"
 
 #include "tagmesh/segmentation/CsvTable.h"
 #include "tagmesh/segmentation/Error.h"
-#include "tagmesh/segmentation/SliceOverlay.h"
 #include "tagmesh/segmentation/Study.h"
 
 #include <nlohmann/json.hpp>
@@ -48,18 +47,7 @@ void addDemoCommand(CLI::App& app, const GlobalOptions& global)
       throw Error(r.truth.string() + ": the demo needs the phantom's true surface");
     ProgressBar bar(global.quiet);
     OutputStage stage(args->out);
-    nlohmann::json s = runFit(r, stage, [&](double f, const std::string& w) { bar.update(w, 0.95 * f); });
-    // Pictures of what was found, at end-diastole and end-systole.
-    const auto contours = readContours(stage.path("contours.csv"));
-    const auto markers = readMarkers(stage.path("markers.csv"));
-    for (const StudyImage& sl : study.slices)
-      for (int f : {ed, study.endSystolicFrame()}) {
-        bar.update("pictures", 0.95);
-        OverlayOptions ov;
-        ov.title = sl.name + " frame " + std::to_string(f) + (f == ed ? " (ED)" : " (ES)");
-        const std::string name = "slices/" + sl.name + "_f" + (f < 10 ? "0" : "") + std::to_string(f) + ".png";
-        writeSliceOverlay(sl.image, f, sl.name, contours, markers, stage.path(name), ov);
-      }
+    const nlohmann::json s = runFit(r, stage, [&](double f, const std::string& w) { bar.update(w, f); });
     stage.commit();
     bar.finish();
     if (global.quiet)
@@ -71,7 +59,8 @@ void addDemoCommand(CLI::App& app, const GlobalOptions& global)
     std::cout << "TagMesh demo on " << r.study.string() << " (" << study.slices.size() << " slices x "
               << study.frameCount() << " frames), model " << r.model.string() << "\n";
     printFitSummary(s, args->out);
-    std::cout << "  pictures: " << (fs::path(args->out) / "slices").string() << "/*.png; summary: "
+    std::cout << "  report: " << (fs::path(args->out) / "report.html").string() << "; pictures: "
+              << (fs::path(args->out) / "slices").string() << "/*.png; summary: "
               << (fs::path(args->out) / "summary.json").string() << "\n";
   });
 }

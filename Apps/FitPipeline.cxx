@@ -1,9 +1,12 @@
 #include "FitPipeline.h"
+#include "HtmlReport.h"
+#include "MeshViews.h"
 
 #include "tagmesh/deformation/FemExport.h"
 #include "tagmesh/deformation/IsotropicRemeshing.h"
 #include "tagmesh/deformation/LandmarkEmbedding.h"
 #include "tagmesh/deformation/MeshIO.h"
+#include "tagmesh/deformation/QualityReport.h"
 #include "tagmesh/deformation/SurfaceDistance.h"
 #include "tagmesh/deformation/TetEmbedding.h"
 #include "tagmesh/deformation/ThinPlateSpline.h"
@@ -12,6 +15,7 @@
 #include "tagmesh/landmarks/LVFrame.h"
 #include "tagmesh/segmentation/CsvTable.h"
 #include "tagmesh/segmentation/PointSetVtp.h"
+#include "tagmesh/segmentation/SliceOverlay.h"
 #include "tagmesh/segmentation/Error.h"
 #include "tagmesh/segmentation/MarkerTable.h"
 #include "tagmesh/segmentation/Study.h"
@@ -127,6 +131,7 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   // Contours of the fitted frame.
   std::vector<ContourPoint> contours;
   std::vector<MarkerPoint> markers;
+  std::vector<ReportImage> slicePictures;
   int edFrame = 0;
   int frame = r.frame.value_or(0);
   if (!r.study.empty()) {
@@ -141,6 +146,15 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
     contours = seg.contours;
     markers = seg.markers;
     edFrame = seg.endDiastolicFrame;
+    // Pictures of what was found, at end-diastole and end-systole.
+    for (const StudyImage& sl : study.slices)
+      for (int f : {seg.endDiastolicFrame, seg.endSystolicFrame}) {
+        OverlayOptions ov;
+        ov.title = sl.name + " frame " + std::to_string(f) + (f == seg.endDiastolicFrame ? " (ED)" : " (ES)");
+        const std::string name = "slices/" + sl.name + "_f" + (f < 10 ? "0" : "") + std::to_string(f) + ".png";
+        writeSliceOverlay(sl.image, f, sl.name, seg.contours, seg.markers, stage.path(name), ov);
+        slicePictures.push_back({ov.title, stage.path(name)});
+      }
     writeContours(seg.contours, stage.path("contours.csv"));
     writeMarkers(seg.markers, stage.path("markers.csv"));
     writeMarkersVtp(seg.markers, stage.path("markers.vtp"));
@@ -239,6 +253,24 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   seconds["total"] = since(t0);
   summary["seconds"] = seconds;
   writeFileAtomically(stage.path("summary.json"), summary.dump(2) + "\n");
+
+  // The report: views of the fit, quality histogram against TPS, slices.
+  report(0.95, "report");
+  ReportContent rc;
+  rc.summary = summary;
+  rc.slices = slicePictures;
+  const QualitySeries series{{"fitted (LSO/LSD)", radiusRatios(fit.fitted)}, {"TPS baseline", radiusRatios(tps)}};
+  writeQualityHistogramCsv(series, 20, stage.path("quality.csv"));
+  writeQualityHistogramPng(series, 20, stage.path("quality.png"));
+  rc.histogram.push_back({"radius ratio 2r/R of the fitted surface and of the TPS baseline", stage.path("quality.png")});
+  if (canRender()) {
+    const LVFrame lv = modelLVFrame(fit.fitted.V, fit.fitted.F);
+    std::filesystem::create_directories(stage.path("views"));
+    for (const MeshView& v : renderMeshViews(fit.fitted, lv.axis, lv.reference, stage.path("views")))
+      rc.views.push_back({"fitted surface, " + v.name + " view", v.png});
+  } else
+    rc.viewsNote = "No views of the fitted surface: no X display to render on (run under xvfb-run).";
+  writeHtmlReport(rc, stage.path("report.html"));
   report(1.0, "done");
   return summary;
 }

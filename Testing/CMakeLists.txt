@@ -3,6 +3,7 @@
 add_subdirectory(Commands)
 add_subdirectory(Segmentation)
 add_subdirectory(Landmarks)
+add_subdirectory(Report)
 
 add_test(NAME Install.DownstreamFindPackage
   COMMAND ${CMAKE_COMMAND}

@@ -28,9 +28,10 @@ function(tagmesh_collect_requirements)
     list(APPEND vtk ${TAGMESH_MODULE_VTK_COMPONENTS})
     list(APPEND pkgs ${TAGMESH_MODULE_PACKAGES})
   endforeach()
-  # The phantom and the apps need these as well.
+  # The phantom and the apps (with the report's views) need these as well.
   list(APPEND itk ITKCommon)
-  list(APPEND vtk CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersModeling FiltersVerdict ImagingCore IOXML)
+  list(APPEND vtk CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersModeling FiltersVerdict ImagingCore IOXML
+    RenderingCore RenderingOpenGL2 IOImage)
   list(APPEND pkgs CLI11)
   foreach(l itk vtk pkgs)
     list(REMOVE_DUPLICATES ${l})

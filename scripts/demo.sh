@@ -6,4 +6,10 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build
-build/Apps/tagmesh demo -o "${1:-demo-output}"
+# The report's views of the fitted mesh are rendered off-screen on an X display: use a virtual
+# one when there is none.
+if [ -z "${DISPLAY:-}" ] && command -v xvfb-run >/dev/null; then
+  xvfb-run -a build/Apps/tagmesh demo -o "${1:-demo-output}"
+else
+  build/Apps/tagmesh demo -o "${1:-demo-output}"
+fi

@@ -12,7 +12,7 @@ PACKAGES=(
   libcgal-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libexpat1-dev
-  xvfb xauth time
+  xvfb xauth time chromium
 )
 
 missing=()
