@@ -77,9 +77,7 @@ void addLandmarksCommand(CLI::App& app, const GlobalOptions& global)
     ContourColumns columns = a->mapping.empty() ? ContourColumns{} : readContourColumns(a->mapping);
     for (const std::string& s : a->columns) {
       const auto [field, column] = splitPair(s, "--column");
-      std::string* f = field == "x" ? &columns.x : field == "y" ? &columns.y : field == "z" ? &columns.z
-                     : field == "slice" ? &columns.slice : field == "label" ? &columns.label
-                     : field == "frame" ? &columns.frame : field == "index" ? &columns.index : nullptr;
+      std::string* f = columns.field(field);
       if (!f)
         throw Error("--column " + s + ": unknown field '" + field + "' (x, y, z, slice, label, frame, index)");
       *f = column;

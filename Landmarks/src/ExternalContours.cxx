@@ -9,6 +9,12 @@
 
 namespace tagmesh {
 
+std::string* ContourColumns::field(const std::string& name)
+{
+  return name == "x" ? &x : name == "y" ? &y : name == "z" ? &z : name == "slice" ? &slice : name == "label" ? &label
+       : name == "frame" ? &frame : name == "index" ? &index : nullptr;
+}
+
 ContourColumns readContourColumns(const std::filesystem::path& path)
 {
   std::ifstream in(path);
@@ -36,8 +42,7 @@ ContourColumns readContourColumns(const std::filesystem::path& path)
   };
   if (j.contains("columns"))
     for (const auto& [key, value] : j["columns"].items()) {
-      std::string* field = key == "x" ? &c.x : key == "y" ? &c.y : key == "z" ? &c.z : key == "slice" ? &c.slice
-                         : key == "label" ? &c.label : key == "frame" ? &c.frame : key == "index" ? &c.index : nullptr;
+      std::string* field = c.field(key);
       if (!field)
         throw Error(path.string() + ": columns: unknown field '" + key + "' (x, y, z, slice, label, frame, index)");
       *field = text("columns." + key, value);

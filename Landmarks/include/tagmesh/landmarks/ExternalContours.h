@@ -21,6 +21,9 @@ struct ContourColumns {
   std::string index = "index";  ///< optional column: absent means the file's row order
   std::map<std::string, std::string> labels;     ///< file value -> "endo" / "epi"; values not listed must be endo/epi
   std::map<std::string, SliceRole> roles;        ///< slice id -> SA / LA, where the planes should not decide
+
+  /// The column name of field x, y, z, slice, label, frame or index; null for another name.
+  std::string* field(const std::string& name);
 };
 
 /// The mapping in `path`: {"columns": {"x": ..., "slice": ..., ...}, "labels": {"LV Endo":
