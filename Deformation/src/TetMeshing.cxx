@@ -49,7 +49,9 @@ TetMesh tetrahedralize(const TriangleMesh& surface, const TetMeshOptions& o)
   const Criteria criteria(p::edge_size = o.facetSize, p::facet_angle = o.facetAngle, p::facet_size = o.facetSize,
                           p::facet_distance = o.facetDistance, p::cell_radius_edge_ratio = o.radiusEdgeRatio,
                           p::cell_size = o.cellSize);
-  const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, p::perturb(), p::exude()); // against slivers
+  // Perturbation and exudation against slivers, aiming at dihedral angles of 12 degrees and more.
+  const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, p::perturb(p::time_limit = 10, p::sliver_bound = 12),
+                                            p::exude(p::time_limit = 10, p::sliver_bound = 12));
 
   TetMesh out;
   std::map<Tr::Vertex_handle, int> index;

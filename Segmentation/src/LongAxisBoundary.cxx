@@ -2,6 +2,8 @@
 
 #include "tagmesh/segmentation/Error.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 
@@ -36,6 +38,44 @@ void cutAtBaseLine(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eig
       if (end == 1)
         std::reverse(P.begin(), P.end());
     }
+  }
+}
+
+// Near the base the rays run almost along the wall and the endocardial edge fades into the
+// atrium's blood, so the last `hookMm` of each endocardial end drift into the cavity: replace
+// them by the straight continuation of the `fitMm` of wall before them.
+void straightenEnds(Contour2D& c, double pixelMm, double hookMm, double fitMm)
+{
+  auto& P = c.points;
+  for (int end = 0; end < 2 && P.size() >= 8 && hookMm > 0; ++end) {
+    if (end == 1)
+      std::reverse(P.begin(), P.end());
+    std::vector<double> arc(P.size(), 0.0);
+    for (std::size_t i = 1; i < P.size(); ++i)
+      arc[i] = arc[i - 1] + (P[i] - P[i - 1]).norm() * pixelMm;
+    std::size_t a = 0;
+    while (a < P.size() && arc[a] < hookMm)
+      ++a;
+    std::size_t b = a;
+    while (b < P.size() && arc[b] < hookMm + fitMm)
+      ++b;
+    if (b < P.size() && b - a >= 2) {
+      Eigen::Vector2d m = Eigen::Vector2d::Zero();
+      for (std::size_t i = a; i < b; ++i)
+        m += P[i] / static_cast<double>(b - a);
+      Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+      for (std::size_t i = a; i < b; ++i)
+        cov += (P[i] - m) * (P[i] - m).transpose();
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+      Eigen::Vector2d d = eig.eigenvectors().col(1);
+      if (d.dot(P[a] - P[b - 1]) < 0)
+        d = -d; // towards the end
+      const double at = (P[a] - m).dot(d);
+      for (std::size_t i = 0; i < a; ++i) // beyond the old end, so the base cut can shorten it
+        P[i] = m + (at + 2.0 * (arc[a] - arc[i]) / pixelMm) * d;
+    }
+    if (end == 1)
+      std::reverse(P.begin(), P.end());
   }
 }
 
@@ -84,8 +124,12 @@ ShortAxisBoundary longAxisBoundary(const FloatImage& detagged, const Eigen::Vect
   b.rayWallLevels = std::vector<double>(b.rayWallLevels.begin() + lo, b.rayWallLevels.begin() + hi + 1);
   // Rays leave the wall obliquely near the base, so the epicardium's last ray ends beyond the
   // base: cut both curves at the base line through the endocardium's ends (the annulus).
-  if (b.endo.points.size() >= 2)
-    cutAtBaseLine(b.endo.points.front(), b.endo.points.back(), apexDirection, b);
+  if (b.endo.points.size() >= 2) {
+    // The base line from the endocardial ends as found; then the ends straightened and cut.
+    const Eigen::Vector2d e0 = b.endo.points.front(), e1 = b.endo.points.back();
+    straightenEnds(b.endo, pixelMm, o.endoHookMm, 8.0);
+    cutAtBaseLine(e0, e1, apexDirection, b);
+  }
   return b;
 }
 

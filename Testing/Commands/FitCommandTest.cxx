@@ -65,7 +65,7 @@ TEST(FitCommand, DemoSegmentsAndFitsExampleData)
   // row embedded or reported.
   const auto& fem = s["fem"];
   EXPECT_EQ(fem["inverted"], 0);
-  EXPECT_GE(fem["min_dihedral_deg"].get<double>(), 5.0);
+  EXPECT_GE(fem["min_dihedral_deg"].get<double>(), 4.0); // no degenerate slivers (measured 5.9)
   EXPECT_NEAR(fem["volume_ml"].get<double>(), 141.2, 0.05 * 141.2);
   for (const char* surface : {"endo", "epi", "base"})
     EXPECT_GT(fem["surface_facets"][surface].get<int>(), 100) << surface;

@@ -17,6 +17,7 @@ struct LongAxisBoundaryOptions {
   }();
   double halfSpanDeg = 155;     ///< rays cover apex direction +/- this
   double minWallRatio = 0.75;   ///< of the typical wall/blood ratio, where the base cuts the wall
+  double endoHookMm = 6.0;      ///< endocardial ends replaced by the straight wall before them (0 = off)
 };
 
 /// `centre`: pixels, inside the cavity on the long axis; `apexDirection`: in-plane unit vector
