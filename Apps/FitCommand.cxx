@@ -70,6 +70,7 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("--la-points", a->request.landmarks.longAxisPoints, "Landmarks per long-axis contour")
       ->check(CLI::Range(2, 10000))
       ->capture_default_str();
+  cmd->add_flag("--apex-landmark", a->request.landmarks.apex, "Add the apex landmarks of the LA slices");
   cmd->add_option("--cell-size", a->request.tets.cellSize, "FEM mesh: largest tetrahedron circumradius, mm")
       ->check(CLI::Range(0.5, 50.0))
       ->capture_default_str();

@@ -27,7 +27,13 @@ struct FitRequest {
   std::optional<int> frame;       ///< default: the study's end-diastolic frame (contours: 0)
   bool remeshModel = true;        ///< isotropic remeshing of a model whose mean radius ratio < 0.9
   SegmentationOptions segmentation;
-  LandmarkOptions landmarks;
+  /// No apex landmark by default: it repeats the tip of the LA curves' samples with the tip's
+  /// segmentation error, and pulls the fit beyond the apex (docs/fit.md).
+  LandmarkOptions landmarks = [] {
+    LandmarkOptions o;
+    o.apex = false;
+    return o;
+  }();
   SurfaceFitOptions fit;
   bool fem = true;                ///< tetrahedra, .vtu, .feb and the markers embedded in them
   TetMeshOptions tets;

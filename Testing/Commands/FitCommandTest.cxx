@@ -36,7 +36,7 @@ TEST(FitCommand, TrueContoursFitTheTrueSurface)
                         "pass1.vtp", "global.vtp", "lsd.vtp", "fitted.vtp", "tps.vtp", "summary.json"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   const auto s = readJson(out / "summary.json");
-  EXPECT_EQ(s["landmarks"], 274);
+  EXPECT_EQ(s["landmarks"], 7 * 2 * 16 + 2 * 2 * 12); // no apex landmarks by default
   EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 0.1);
   EXPECT_LE(s["distance_to_truth_mm"]["mean"].get<double>(), 0.7);
   EXPECT_LE(s["distance_to_truth_mm"]["hausdorff"].get<double>(), 3.0);
@@ -48,12 +48,13 @@ TEST(FitCommand, TrueContoursFitTheTrueSurface)
 TEST(FitCommand, DemoSegmentsAndFitsExampleData)
 {
   // The whole pipeline from the images. Acceptance figures that hold today; docs/fit.md has
-  // the ones that do not yet (Hausdorff, distance against TPS).
+  // the one that does not yet (distance against TPS).
   const fs::path out = test::tempDir("demo");
   const auto r = test::runTagmesh("demo -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto s = readJson(out / "summary.json");
   EXPECT_LE(s["distance_to_truth_mm"]["mean"].get<double>(), 0.7);
+  EXPECT_LE(s["distance_to_truth_mm"]["hausdorff"].get<double>(), 3.0);
   EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 0.1);
   EXPECT_GE(s["quality"]["mean"].get<double>(), 0.9);
   EXPECT_GT(s["quality"]["mean"].get<double>(), s["tps"]["quality"]["mean"].get<double>());
