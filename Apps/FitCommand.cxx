@@ -51,14 +51,15 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
                                         "similarity, LSO, LSD, LSO (and the TPS baseline); writes every stage\n"
                                         "Example: tagmesh fit ExampleData/study -o fit");
   struct Args {
-    std::string study, contours, model, out, truth;
+    std::string study, contours, mapping, model, out, truth;
     int frame = -1;
     bool keepModelMesh = false, noFem = false, json = false;
     FitRequest request;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("study", a->study, "DICOM folder, study.json, or a folder holding study.json");
-  cmd->add_option("--contours", a->contours, "contours.csv to fit instead of segmenting a study");
+  cmd->add_option("--contours", a->contours, "contours.csv (or another tool's table, see --mapping) instead of a study");
+  cmd->add_option("--mapping", a->mapping, "JSON column/label/role mapping of a foreign contour table (docs/formats.md)");
   cmd->add_option("--model", a->model, "Generic model (default: ExampleData/lv_model.vtp)");
   cmd->add_option("-o,--output", a->out, "Output folder")->required();
   cmd->add_option("--frame", a->frame, "Frame to fit (default: end-diastole; with --contours 0)");
@@ -88,6 +89,8 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
     FitRequest r = a->request;
     r.study = a->study;
     r.contours = a->contours;
+    if (!a->mapping.empty())
+      r.columns = readContourColumns(a->mapping);
     r.model = a->model.empty() ? exampleDataDir() / "lv_model.vtp" : std::filesystem::path(a->model);
     r.truth = a->truth;
     if (a->frame >= 0)

@@ -164,7 +164,7 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
     summary["markers"] = seg.markers.size();
     seconds["segmentation"] = since(t);
   } else {
-    contours = readContours(r.contours);
+    contours = readExternalContours(r.contours, r.columns);
     summary["contours"] = std::filesystem::absolute(r.contours).string();
   }
   summary["frame"] = frame;
@@ -189,7 +189,7 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   // Landmarks.
   report(0.7, "landmarks");
   t = std::chrono::steady_clock::now();
-  const LandmarkSet lm = pairLandmarks(groupSliceContours(contours, frame), model.V, model.F, r.landmarks);
+  const LandmarkSet lm = pairLandmarks(groupSliceContours(contours, frame, r.columns.roles), model.V, model.F, r.landmarks);
   writeLandmarks(lm.pairs, stage.path("landmarks.csv"));
   writeLandmarkPointSets(lm.pairs, stage.path("landmarks_image.vtp"), stage.path("landmarks_model.vtp"));
   const EmbeddedLandmarks emb = embedLandmarks(lm.pairs, model, "landmarks", 1e-6);

@@ -6,6 +6,7 @@
 // summary (stage times, residuals, quality, and the distance to a true surface when known).
 #include "tagmesh/deformation/SurfaceFit.h"
 #include "tagmesh/deformation/TetMeshing.h"
+#include "tagmesh/landmarks/ExternalContours.h"
 #include "tagmesh/landmarks/LandmarkPairing.h"
 #include "tagmesh/segmentation/OutputStage.h"
 #include "tagmesh/segmentation/SegmentStudy.h"
@@ -22,6 +23,7 @@ namespace tagmesh::app {
 struct FitRequest {
   std::filesystem::path study;    ///< a study to segment, or empty when `contours` is given
   std::filesystem::path contours; ///< contours.csv (or a mapped table) instead of a study
+  ContourColumns columns;         ///< how to read `contours` (default: TagMesh's contours.csv)
   std::filesystem::path model;    ///< the generic model
   std::filesystem::path truth;    ///< a true surface to score against, or empty
   std::optional<int> frame;       ///< default: the study's end-diastolic frame (contours: 0)

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <sstream>
 
 namespace fs = std::filesystem;
 using namespace tagmesh;
@@ -117,4 +118,42 @@ TEST(FitCommand, TheOriginalMethodsModelFits)
   const auto s = readJson(out / "summary.json");
   EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 0.1);
   EXPECT_LE(s["distance_to_truth_mm"]["mean"].get<double>(), 0.7);
+}
+
+TEST(FitCommand, ContoursFromAnotherToolWithAMapping)
+{
+  // A tab-separated table with its own column names and label values, as another
+  // segmentation tool writes it, read through a JSON mapping.
+  const fs::path dir = test::tempDir("fit-foreign");
+  fs::create_directories(dir);
+  {
+    std::ofstream t(dir / "contours.tsv");
+    t << "Series\tContour\tX_mm\tY_mm\tZ_mm\n";
+    std::ifstream in(kData / "study/truth/contours.csv");
+    std::string line;
+    std::getline(in, line); // slice,frame,label,index,x,y,z,u,v
+    while (std::getline(in, line)) {
+      std::vector<std::string> f;
+      std::stringstream ss(line);
+      for (std::string c; std::getline(ss, c, ',');)
+        f.push_back(c);
+      if (f.at(1) == "0")
+        t << f[0] << "\t" << (f[2] == "endo" ? "LV Endo" : "LV Epi") << "\t" << f[4] << "\t" << f[5] << "\t" << f[6] << "\n";
+    }
+    std::ofstream m(dir / "mapping.json");
+    m << R"({"columns": {"x": "X_mm", "y": "Y_mm", "z": "Z_mm", "slice": "Series", "label": "Contour"},
+             "labels": {"LV Endo": "endo", "LV Epi": "epi"}})";
+  }
+  const fs::path out = dir / "out";
+  const auto r = test::runTagmesh("fit --contours " + (dir / "contours.tsv").string() + " --mapping " +
+                                  (dir / "mapping.json").string() + " --no-fem -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto s = readJson(out / "summary.json");
+  EXPECT_EQ(s["landmarks"], 7 * 2 * 16 + 2 * 2 * 12);
+  EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 0.1);
+  const auto bad = test::runTagmesh("fit --contours " + (dir / "contours.tsv").string() + " --no-fem -o " +
+                                    (dir / "out2").string());
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("missing column 'x'"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir / "out2"));
 }
