@@ -24,5 +24,6 @@ void addSegmentCommand(CLI::App& app, const GlobalOptions& global);
 void addLandmarksCommand(CLI::App& app, const GlobalOptions& global);
 void addBuildModelCommand(CLI::App& app, const GlobalOptions& global);
 void addFitCommand(CLI::App& app, const GlobalOptions& global);
+void addSlabCommand(CLI::App& app, const GlobalOptions& global);
 
 } // namespace tagmesh::app
