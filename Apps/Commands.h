@@ -25,5 +25,6 @@ void addLandmarksCommand(CLI::App& app, const GlobalOptions& global);
 void addBuildModelCommand(CLI::App& app, const GlobalOptions& global);
 void addFitCommand(CLI::App& app, const GlobalOptions& global);
 void addSlabCommand(CLI::App& app, const GlobalOptions& global);
+void addDeformVolumeCommand(CLI::App& app, const GlobalOptions& global);
 
 } // namespace tagmesh::app

@@ -8,8 +8,10 @@
 #include <vtkCellArray.h>
 #include <vtkPoints.h>
 #include <vtkSmartPointer.h>
+#include <vtkCell.h>
 #include <vtkTetra.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include <algorithm>
@@ -113,6 +115,42 @@ std::map<std::string, Eigen::MatrixX3i> lvSurfaces(const TetMesh& m, const Eigen
     out[name] = S;
   }
   return out;
+}
+
+TetMesh readTetMeshVtu(const std::filesystem::path& path)
+{
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw Error(path.string() + ": no such tetrahedral mesh file");
+  auto r = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+  if (!r->CanReadFile(path.c_str()))
+    throw Error(path.string() + ": not a VTK XML unstructured grid (.vtu)");
+  r->SetFileName(path.c_str());
+  r->Update();
+  vtkUnstructuredGrid* g = r->GetOutput();
+  if (!g || g->GetNumberOfPoints() < 4 || g->GetNumberOfCells() < 1)
+    throw Error(path.string() + ": empty tetrahedral mesh");
+  TetMesh m;
+  m.V.resize(g->GetNumberOfPoints(), 3);
+  for (vtkIdType i = 0; i < g->GetNumberOfPoints(); ++i) {
+    const double* p = g->GetPoint(i);
+    m.V.row(i) << p[0], p[1], p[2];
+  }
+  if (!m.V.allFinite())
+    throw Error(path.string() + ": non-finite node coordinates");
+  m.T.resize(g->GetNumberOfCells(), 4);
+  for (vtkIdType c = 0; c < g->GetNumberOfCells(); ++c) {
+    if (g->GetCellType(c) != VTK_TETRA)
+      throw Error(path.string() + ": cell " + std::to_string(c) + " is not a tetrahedron (type " +
+                  std::to_string(g->GetCellType(c)) + ")");
+    vtkCell* cell = g->GetCell(c);
+    for (int k = 0; k < 4; ++k)
+      m.T(c, k) = static_cast<int>(cell->GetPointId(k));
+    const Eigen::Vector3d a = m.V.row(m.T(c, 0)), b = m.V.row(m.T(c, 1)), cc = m.V.row(m.T(c, 2)), d = m.V.row(m.T(c, 3));
+    if ((b - a).dot((cc - a).cross(d - a)) < 0)
+      std::swap(m.T(c, 2), m.T(c, 3)); // positively oriented, as TetMesh promises
+  }
+  return m;
 }
 
 void writeTetMeshVtu(const TetMesh& m, const std::filesystem::path& path)

@@ -21,6 +21,10 @@ Eigen::MatrixX3i boundaryFaces(const TetMesh& mesh);
 std::map<std::string, Eigen::MatrixX3i> lvSurfaces(const TetMesh& mesh, const Eigen::Vector3d& axis,
                                                    const Eigen::Vector3d& basePoint, double length);
 
+/// Reads a VTK XML unstructured grid of tetrahedra. Throws Error naming the file when it is
+/// missing, unreadable, empty, holds other cell types, or has non-finite coordinates.
+TetMesh readTetMeshVtu(const std::filesystem::path& path);
+
 /// VTK XML unstructured grid (tetrahedra), atomically.
 void writeTetMeshVtu(const TetMesh& mesh, const std::filesystem::path& path);
 
