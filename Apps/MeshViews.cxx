@@ -22,6 +22,37 @@
 
 namespace tagmesh::app {
 
+vtkSmartPointer<vtkActor> meshActor(const TriangleMesh& mesh)
+{
+  auto normals = vtkSmartPointer<vtkPolyDataNormals>::New();
+  normals->SetInputData(toPolyData(mesh));
+  normals->SplittingOff();
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputConnection(normals->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(0.85, 0.45, 0.40);
+  actor->GetProperty()->EdgeVisibilityOn();
+  actor->GetProperty()->SetEdgeColor(0.35, 0.15, 0.12);
+  return actor;
+}
+
+void writeWindowPng(vtkRenderWindow* window, const std::filesystem::path& png)
+{
+  window->Render();
+  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  writeThroughTemporary(png, [&](const std::filesystem::path& tmp) {
+    auto w = vtkSmartPointer<vtkPNGWriter>::New();
+    w->SetFileName(tmp.c_str());
+    w->SetInputConnection(grab->GetOutputPort());
+    w->Write();
+    return w->GetErrorCode() == 0;
+  });
+}
+
 bool canRender()
 {
   const char* d = std::getenv("DISPLAY");
@@ -33,16 +64,7 @@ std::vector<MeshView> renderMeshViews(const TriangleMesh& mesh, const Eigen::Vec
 {
   if (!canRender())
     throw Error("rendering: no X display (run under xvfb-run)");
-  auto normals = vtkSmartPointer<vtkPolyDataNormals>::New();
-  normals->SetInputData(toPolyData(mesh));
-  normals->SplittingOff();
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputConnection(normals->GetOutputPort());
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(0.85, 0.45, 0.40);
-  actor->GetProperty()->EdgeVisibilityOn();
-  actor->GetProperty()->SetEdgeColor(0.35, 0.15, 0.12);
+  auto actor = meshActor(mesh);
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
   renderer->AddActor(actor);
   renderer->SetBackground(1, 1, 1);
@@ -68,19 +90,8 @@ std::vector<MeshView> renderMeshViews(const TriangleMesh& mesh, const Eigen::Vec
     cam->SetViewUp(v.up.x(), v.up.y(), v.up.z());
     cam->SetViewAngle(30);
     renderer->ResetCameraClippingRange();
-    window->Render();
-    auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
-    grab->SetInput(window);
-    grab->ReadFrontBufferOff();
-    grab->Update();
     const std::filesystem::path png = dir / (std::string(v.name) + ".png");
-    writeThroughTemporary(png, [&](const std::filesystem::path& tmp) {
-      auto w = vtkSmartPointer<vtkPNGWriter>::New();
-      w->SetFileName(tmp.c_str());
-      w->SetInputConnection(grab->GetOutputPort());
-      w->Write();
-      return w->GetErrorCode() == 0;
-    });
+    writeWindowPng(window, png);
     out.push_back({v.name, png});
   }
   return out;

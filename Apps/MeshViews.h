@@ -5,6 +5,9 @@
 #include "tagmesh/deformation/TriangleMesh.h"
 
 #include <Eigen/Core>
+#include <vtkActor.h>
+#include <vtkRenderWindow.h>
+#include <vtkSmartPointer.h>
 
 #include <filesystem>
 #include <string>
@@ -16,6 +19,11 @@ struct MeshView {
   std::string name;       ///< "anterior", "lateral", "base"
   std::filesystem::path png;
 };
+
+/// The look of every TagMesh picture: a shaded surface with its triangle edges.
+vtkSmartPointer<vtkActor> meshActor(const TriangleMesh& mesh);
+/// Renders `window` and writes its pixels as PNG (atomically).
+void writeWindowPng(vtkRenderWindow* window, const std::filesystem::path& png);
 
 /// True when an X display is there to render on.
 bool canRender();

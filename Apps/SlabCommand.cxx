@@ -13,14 +13,9 @@
 #include <nlohmann/json.hpp>
 #include <vtkActor.h>
 #include <vtkCamera.h>
-#include <vtkPNGWriter.h>
-#include <vtkPolyDataMapper.h>
-#include <vtkPolyDataNormals.h>
-#include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
-#include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
 #include <iostream>
@@ -37,16 +32,7 @@ void renderSlabs(const std::vector<SlabResult>& results, const std::filesystem::
   const int w = 400, h = 220;
   window->SetSize(w * static_cast<int>(results.size()), h);
   for (std::size_t k = 0; k < results.size(); ++k) {
-    auto normals = vtkSmartPointer<vtkPolyDataNormals>::New();
-    normals->SetInputData(toPolyData(results[k].surface));
-    normals->SplittingOff();
-    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-    mapper->SetInputConnection(normals->GetOutputPort());
-    auto actor = vtkSmartPointer<vtkActor>::New();
-    actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(0.85, 0.45, 0.40);
-    actor->GetProperty()->EdgeVisibilityOn();
-    actor->GetProperty()->SetEdgeColor(0.35, 0.15, 0.12);
+    auto actor = meshActor(results[k].surface);
     auto renderer = vtkSmartPointer<vtkRenderer>::New();
     renderer->SetViewport(static_cast<double>(k) / results.size(), 0, static_cast<double>(k + 1) / results.size(), 1);
     renderer->SetBackground(1, 1, 1);
@@ -59,18 +45,7 @@ void renderSlabs(const std::vector<SlabResult>& results, const std::filesystem::
     renderer->ResetCameraClippingRange();
     window->AddRenderer(renderer);
   }
-  window->Render();
-  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
-  grab->SetInput(window);
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  writeThroughTemporary(png, [&](const std::filesystem::path& tmp) {
-    auto wr = vtkSmartPointer<vtkPNGWriter>::New();
-    wr->SetFileName(tmp.c_str());
-    wr->SetInputConnection(grab->GetOutputPort());
-    wr->Write();
-    return wr->GetErrorCode() == 0;
-  });
+  writeWindowPng(window, png);
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 #include "tagmesh/deformation/SlabComparison.h"
 
 #include "tagmesh/deformation/BoxTetMesh.h"
+#include "tagmesh/deformation/ConstrainedBlocks.h"
 #include "tagmesh/deformation/FemExport.h"
 #include "tagmesh/deformation/Laplacian.h"
 #include "tagmesh/deformation/MeshConnectivity.h"
@@ -25,28 +26,10 @@ Eigen::MatrixX3d surfaceDisplacement(const Eigen::SparseMatrix<double>& L, bool 
 {
   const Eigen::Index n = L.rows();
   const Eigen::SparseMatrix<double> K = bi ? Eigen::SparseMatrix<double>(L.transpose() * L) : L;
-  std::vector<int> role(n, -1), freeIndex(n, -1), free;
-  for (std::size_t k = 0; k < constrained.size(); ++k)
-    role[constrained[k]] = static_cast<int>(k);
-  for (Eigen::Index i = 0; i < n; ++i)
-    if (role[i] < 0) {
-      freeIndex[i] = static_cast<int>(free.size());
-      free.push_back(static_cast<int>(i));
-    }
-  std::vector<Eigen::Triplet<double>> ff, fc;
-  for (int c = 0; c < K.outerSize(); ++c)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(K, c); it; ++it) {
-      const int r = static_cast<int>(it.row());
-      if (freeIndex[r] < 0)
-        continue;
-      if (freeIndex[c] >= 0)
-        ff.emplace_back(freeIndex[r], freeIndex[c], it.value());
-      else
-        fc.emplace_back(freeIndex[r], role[c], it.value());
-    }
-  Eigen::SparseMatrix<double> A(free.size(), free.size()), B(free.size(), constrained.size());
-  A.setFromTriplets(ff.begin(), ff.end());
-  B.setFromTriplets(fc.begin(), fc.end());
+  const ConstrainedBlocks blocks = constrainedBlocks(K, constrained);
+  const std::vector<int>& free = blocks.free;
+  const Eigen::SparseMatrix<double>& A = blocks.ff;
+  const Eigen::SparseMatrix<double>& B = blocks.fc;
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
   if (lu.info() != Eigen::Success)
     throw Error("slab comparison: surface system is singular");

@@ -1,5 +1,7 @@
 #include "tagmesh/deformation/VolumeLaplacianDeformation.h"
 
+#include "tagmesh/deformation/ConstrainedBlocks.h"
+
 #include "tagmesh/segmentation/Error.h"
 
 #include <algorithm>
@@ -35,27 +37,10 @@ VolumeLaplacianDeformation::VolumeLaplacianDeformation(const TetMesh& mesh, std:
     const Eigen::SparseMatrix<double> L = Ls + tetBoundaryFlux(mesh);
     K = -(Eigen::SparseMatrix<double>(L.transpose()) * M.cwiseInverse().asDiagonal() * L);
   }
-  std::vector<int> freeIndex(n, -1);
-  for (Eigen::Index i = 0; i < n; ++i)
-    if (role[i] < 0) {
-      freeIndex[i] = static_cast<int>(free_.size());
-      free_.push_back(static_cast<int>(i));
-    }
-  std::vector<Eigen::Triplet<double>> ff, fc;
-  for (int c = 0; c < K.outerSize(); ++c)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(K, c); it; ++it) {
-      const int r = static_cast<int>(it.row());
-      if (freeIndex[r] < 0)
-        continue;
-      if (freeIndex[c] >= 0)
-        ff.emplace_back(freeIndex[r], freeIndex[c], -it.value());
-      else
-        fc.emplace_back(freeIndex[r], role[c], it.value());
-    }
-  Eigen::SparseMatrix<double> A(free_.size(), free_.size());
-  A.setFromTriplets(ff.begin(), ff.end());
-  Kfc_.resize(free_.size(), constrained_.size());
-  Kfc_.setFromTriplets(fc.begin(), fc.end());
+  ConstrainedBlocks blocks = constrainedBlocks(K, constrained_);
+  free_ = std::move(blocks.free);
+  Kfc_ = std::move(blocks.fc);
+  const Eigen::SparseMatrix<double> A = -blocks.ff; // positive definite
   if (!free_.empty())
     factor_.factor(A, order == LaplacianOrder::Single ? "volume Laplacian" : "volume bi-Laplacian");
 }
