@@ -67,6 +67,8 @@ void addSlabCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("--handle", a->o.handleHalfWidth, "Half width of the top patch, mm")
       ->check(CLI::Range(0.5, 15.0))
       ->capture_default_str();
+  cmd->add_flag("--uniform-surface", a->o.uniformSurfaceWeights,
+                "Surface methods with the uniform Laplacian instead of the cotangent one");
   cmd->add_flag("--json", a->json, "Print the table as JSON");
   cmd->callback([a, &global]() {
     const std::vector<SlabResult> results = slabComparison(a->o);

@@ -106,7 +106,9 @@ std::vector<SlabResult> slabComparison(const SlabOptions& o)
   Eigen::MatrixX3d surfaceDc(surfaceLifts.size(), 3);
   for (std::size_t k = 0; k < surfaceLifts.size(); ++k)
     surfaceDc.row(static_cast<Eigen::Index>(k)) = surfaceLifts[k];
-  const Eigen::SparseMatrix<double> Lsurf = cotangentLaplacian(surfaceRest);
+  const Eigen::SparseMatrix<double> Lsurf =
+      o.uniformSurfaceWeights ? MeshConnectivity::build(surfaceRest.F, surfaceRest.V.rows())->L
+                              : cotangentLaplacian(surfaceRest);
 
   const double restVolume = enclosedVolume(surfaceRest);
   auto finish = [&](SlabResult& r) {

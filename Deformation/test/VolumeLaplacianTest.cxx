@@ -151,3 +151,17 @@ TEST(SlabComparison, VolumetricBiLaplacianMovesTheWholeSlabSurfaceMethodsOnlyIts
   // The bi-Laplacian's transition is smoother than the single Laplacian's.
   EXPECT_LT(volumeBi.maxTopNormalAngleDeg, volumeSingle.maxTopNormalAngleDeg);
 }
+
+TEST(SlabComparison, UniformSurfaceWeightsAlsoLeaveTheBottom)
+{
+  SlabOptions o;
+  o.uniformSurfaceWeights = true;
+  const auto results = slabComparison(o);
+  const auto cotangent = slabComparison();
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_LT(results[k].bottomLift, 1.0) << results[k].method;
+    EXPECT_EQ(results[k].invertedTets, 0) << results[k].method;
+    EXPECT_NE(results[k].maxTopNormalAngleDeg, cotangent[k].maxTopNormalAngleDeg); // other weights, other shape
+  }
+  EXPECT_DOUBLE_EQ(results[3].bottomLift, cotangent[3].bottomLift); // the volume methods do not change
+}

@@ -17,6 +17,7 @@ struct SlabOptions {
   Eigen::Vector3i cells{40, 12, 4};
   double handleHalfWidth = 5;         ///< mm: the top patch |x - 50| <= w, |y - 15| <= w
   double lift = 10;                   ///< mm, along +z
+  bool uniformSurfaceWeights = false; ///< surface methods with the uniform Laplacian (default cotangent)
 };
 
 struct SlabResult {
