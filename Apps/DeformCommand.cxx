@@ -1,6 +1,7 @@
 // `tagmesh deform`: fit a model surface to paired landmarks (the 4-filter framework, or the
 // TPS baseline) and write each stage's mesh.
 #include "Commands.h"
+#include "FitPipeline.h"
 
 #include "tagmesh/deformation/LandmarkEmbedding.h"
 #include "tagmesh/deformation/MeshIO.h"
@@ -18,15 +19,6 @@
 #include <iostream>
 
 namespace tagmesh::app {
-namespace {
-
-nlohmann::json qualityJson(const TriangleMesh& m)
-{
-  const QualityStats q = qualityStats(radiusRatios(m));
-  return {{"mean", q.mean}, {"min", q.min}, {"p5", q.p5}, {"median", q.p50}};
-}
-
-} // namespace
 
 void addDeformCommand(CLI::App& app, const GlobalOptions& global)
 {

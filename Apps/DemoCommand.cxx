@@ -7,7 +7,7 @@
 
 #include "tagmesh/segmentation/CsvTable.h"
 #include "tagmesh/segmentation/Error.h"
-#include "tagmesh/segmentation/Study.h"
+#include "tagmesh/segmentation/StudyManifest.h"
 
 #include <nlohmann/json.hpp>
 
@@ -40,7 +40,7 @@ void addDemoCommand(CLI::App& app, const GlobalOptions& global)
     FitRequest r;
     r.study = data / "study";
     r.model = args->model.empty() ? data / "lv_model.vtp" : fs::path(args->model);
-    const Study study = loadStudy(r.study);
+    const StudyManifest study = readStudyManifest(r.study); // runFit reads the images
     const int ed = study.endDiastolicFrame;
     r.truth = data / "study/truth" / ((ed < 10 ? "surface_f0" : "surface_f") + std::to_string(ed) + ".vtp");
     if (!fs::exists(r.truth))
@@ -57,7 +57,8 @@ void addDemoCommand(CLI::App& app, const GlobalOptions& global)
       return;
     }
     std::cout << "TagMesh demo on " << r.study.string() << " (" << study.slices.size() << " slices x "
-              << study.frameCount() << " frames), model " << r.model.string() << "\n";
+              << (study.slices.empty() ? 0 : study.slices.front().frames) << " frames), model " << r.model.string()
+              << "\n";
     printFitSummary(s, args->out);
     std::cout << "  report: " << (fs::path(args->out) / "report.html").string() << "; pictures: "
               << (fs::path(args->out) / "slices").string() << "/*.png; summary: "

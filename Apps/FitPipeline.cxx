@@ -32,12 +32,6 @@ double since(std::chrono::steady_clock::time_point t0)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-nlohmann::json qualityJson(const TriangleMesh& m)
-{
-  const QualityStats q = qualityStats(radiusRatios(m));
-  return {{"mean", q.mean}, {"min", q.min}, {"p5", q.p5}, {"median", q.p50}};
-}
-
 nlohmann::json distanceJson(const TriangleMesh& fitted, const TriangleMesh& truth)
 {
   const SurfaceDistanceStats a = surfaceDistance(fitted, truth), b = surfaceDistance(truth, fitted);
@@ -116,6 +110,12 @@ nlohmann::json embedMarkers(const std::vector<MarkerPoint>& markers, int edFrame
 }
 
 } // namespace
+
+nlohmann::json qualityJson(const TriangleMesh& m)
+{
+  const QualityStats q = qualityStats(radiusRatios(m));
+  return {{"mean", q.mean}, {"min", q.min}, {"p5", q.p5}, {"median", q.p50}};
+}
 
 nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
                       const std::function<void(double, const std::string&)>& progress)
@@ -220,14 +220,16 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   writeTriangleMesh(tps, stage.path("tps.vtp"));
   summary["tps"] = {{"quality", qualityJson(tps)}};
 
+  // The fitted surface's own LV frame: the FEM surfaces and the report's cameras use it.
+  const LVFrame fittedFrame = modelLVFrame(fit.fitted.V, fit.fitted.F);
+
   // FEM export: tetrahedra of the fitted myocardium, its surfaces, the markers embedded.
   if (r.fem) {
     report(0.88, "tetrahedra");
     t = std::chrono::steady_clock::now();
     const TetMesh tets = tetrahedralize(fit.fitted, r.tets);
     const TetQuality tq = tetQuality(tets);
-    const LVFrame lv = modelLVFrame(fit.fitted.V, fit.fitted.F);
-    const auto surfaces = lvSurfaces(tets, lv.axis, lv.base, lv.length);
+    const auto surfaces = lvSurfaces(tets, fittedFrame.axis, fittedFrame.base, fittedFrame.length);
     writeTetMeshVtu(tets, stage.path("myocardium.vtu"));
     writeFebio(tets, surfaces, stage.path("myocardium.feb"));
     nlohmann::json fem = {{"nodes", tets.V.rows()}, {"tetrahedra", tets.T.rows()},
@@ -264,9 +266,8 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   writeQualityHistogramPng(series, 20, stage.path("quality.png"));
   rc.histogram.push_back({"radius ratio 2r/R of the fitted surface and of the TPS baseline", stage.path("quality.png")});
   if (canRender()) {
-    const LVFrame lv = modelLVFrame(fit.fitted.V, fit.fitted.F);
     std::filesystem::create_directories(stage.path("views"));
-    for (const MeshView& v : renderMeshViews(fit.fitted, lv.axis, lv.reference, stage.path("views")))
+    for (const MeshView& v : renderMeshViews(fit.fitted, fittedFrame.axis, fittedFrame.reference, stage.path("views")))
       rc.views.push_back({"fitted surface, " + v.name + " view", v.png});
   } else
     rc.viewsNote = "No views of the fitted surface: no X display to render on (run under xvfb-run).";

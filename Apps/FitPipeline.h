@@ -41,6 +41,9 @@ struct FitRequest {
   TetMeshOptions tets;
 };
 
+/// Radius-ratio quality of a mesh as the summaries write it: mean, min, p5, median.
+nlohmann::json qualityJson(const TriangleMesh& mesh);
+
 /// Runs the request, writing into `stage`; returns the summary (also written as
 /// summary.json). `progress(fraction, what)`.
 nlohmann::json runFit(const FitRequest& request, OutputStage& stage,

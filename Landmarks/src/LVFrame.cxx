@@ -11,8 +11,8 @@
 namespace tagmesh {
 namespace {
 
-// Direction of the best-fit line through the points (largest principal axis).
-Eigen::Vector3d principalDirection(const std::vector<Eigen::Vector3d>& pts, Eigen::Vector3d& mean)
+// Principal axes of the points (columns, increasing variance) and their mean.
+Eigen::Matrix3d principalAxes(const std::vector<Eigen::Vector3d>& pts, Eigen::Vector3d& mean)
 {
   mean.setZero();
   for (const auto& p : pts)
@@ -21,7 +21,13 @@ Eigen::Vector3d principalDirection(const std::vector<Eigen::Vector3d>& pts, Eige
   for (const auto& p : pts)
     cov += (p - mean) * (p - mean).transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-  return eig.eigenvectors().col(2);
+  return eig.eigenvectors();
+}
+
+// Direction of the best-fit line through the points (largest principal axis).
+Eigen::Vector3d principalDirection(const std::vector<Eigen::Vector3d>& pts, Eigen::Vector3d& mean)
+{
+  return principalAxes(pts, mean).col(2);
 }
 
 double median(std::vector<double> v)
@@ -197,20 +203,15 @@ LVFrame modelLVFrame(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, const
   std::vector<Eigen::Vector3d> pts;
   for (Eigen::Index i = 0; i < V.rows(); ++i)
     pts.push_back(V.row(i).transpose());
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& q : pts)
-    mean += q / static_cast<double>(pts.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& q : pts)
-    cov += (q - mean) * (q - mean).transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-  Eigen::Vector3d axis = eig.eigenvectors().col(2);
+  Eigen::Vector3d mean;
+  const Eigen::Matrix3d axes = principalAxes(pts, mean);
+  Eigen::Vector3d axis = axes.col(2);
   AxisProbe best = probeAxis(V, F, mean, axis);
   for (int k = 1; k >= 0; --k) {
-    const AxisProbe p = probeAxis(V, F, mean, eig.eigenvectors().col(k));
+    const AxisProbe p = probeAxis(V, F, mean, axes.col(k));
     if (p.cavityCuts > best.cavityCuts) {
       best = p;
-      axis = eig.eigenvectors().col(k);
+      axis = axes.col(k);
     }
   }
   if (best.cavityCuts < 3)
