@@ -6,4 +6,5 @@ set(TAGMESH_MODULE_PACKAGES Eigen3 OpenCV CGAL)
 set(TAGMESH_MODULE_PUBLIC_LIBRARIES Eigen3::Eigen)
 # CGAL (header-only, heavy templates) only in IsotropicRemeshing.cxx.
 set(TAGMESH_MODULE_PRIVATE_LIBRARIES ${TAGMESH_CHOLMOD_TARGET} opencv_core opencv_imgproc opencv_imgcodecs CGAL::CGAL)
-set(TAGMESH_MODULE_TEST_LIBRARIES VTK::FiltersVerdict EXPAT::EXPAT)
+# vtkCamera (RenderingCore): the reference of the camera projection test; OpenCV writes its colour mask.
+set(TAGMESH_MODULE_TEST_LIBRARIES VTK::FiltersVerdict VTK::RenderingCore EXPAT::EXPAT opencv_core opencv_imgcodecs)
