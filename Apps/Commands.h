@@ -26,5 +26,6 @@ void addBuildModelCommand(CLI::App& app, const GlobalOptions& global);
 void addFitCommand(CLI::App& app, const GlobalOptions& global);
 void addSlabCommand(CLI::App& app, const GlobalOptions& global);
 void addDeformVolumeCommand(CLI::App& app, const GlobalOptions& global);
+void addSculptCommand(CLI::App& app, const GlobalOptions& global);
 
 } // namespace tagmesh::app

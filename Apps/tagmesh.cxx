@@ -31,6 +31,7 @@ int main(int argc, char** argv)
   tagmesh::app::addFitCommand(app, global);
   tagmesh::app::addSlabCommand(app, global);
   tagmesh::app::addDeformVolumeCommand(app, global);
+  tagmesh::app::addSculptCommand(app, global);
   tagmesh::app::addCompareCommand(app, global);
   tagmesh::app::addDeformCommand(app, global);
   tagmesh::app::addQualityCommand(app, global);
