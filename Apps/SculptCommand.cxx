@@ -251,7 +251,7 @@ void addSculptCommand(CLI::App& app, const GlobalOptions& global)
         {"blur", {{"kind", a->blur}, {"kernel", a->kernel}, {"iterations", a->iterations}}},
         {"displacement", o.alongNormal ? nlohmann::json{{"along_normal", o.magnitude}}
                                        : nlohmann::json{{"vector", v3(o.displacement)}}},
-        {"visible_vertices", std::count(r.visible.begin(), r.visible.end(), true)},
+        {o.visibleOnly ? "visible_vertices" : "vertices_in_view", std::count(r.visible.begin(), r.visible.end(), true)},
         {"visible_only", o.visibleOnly},
         {"result", measuresJson(m)},
         {"seconds", std::chrono::duration<double>(t1 - t0).count()}};
@@ -265,8 +265,9 @@ void addSculptCommand(CLI::App& app, const GlobalOptions& global)
       std::cout << s.dump(2) << "\n";
       return;
     }
-    std::cout << "sculpted " << m.movedVertices << " of " << mesh.V.rows() << " vertices (" << s["visible_vertices"]
-              << " visible): largest move " << formatNumber(m.maxDisplacement, 6) << " of "
+    std::cout << "sculpted " << m.movedVertices << " of " << mesh.V.rows() << " vertices ("
+              << std::count(r.visible.begin(), r.visible.end(), true) << (o.visibleOnly ? " visible" : " in view")
+              << "): largest move " << formatNumber(m.maxDisplacement, 6) << " of "
               << formatNumber(requested, 6) << " requested, steepest slope " << formatNumber(m.maxGradient, 3)
               << " -> " << (std::filesystem::path(a->out) / "sculpted.vtp").string() << "\n";
     if (a->compare) {

@@ -117,19 +117,10 @@ std::map<std::string, Eigen::MatrixX3i> lvSurfaces(const TetMesh& m, const Eigen
   return out;
 }
 
-TetMesh readTetMeshVtu(const std::filesystem::path& path)
+TetMesh toTetMesh(vtkUnstructuredGrid* g, const std::string& what)
 {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw Error(path.string() + ": no such tetrahedral mesh file");
-  auto r = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
-  if (!r->CanReadFile(path.c_str()))
-    throw Error(path.string() + ": not a VTK XML unstructured grid (.vtu)");
-  r->SetFileName(path.c_str());
-  r->Update();
-  vtkUnstructuredGrid* g = r->GetOutput();
   if (!g || g->GetNumberOfPoints() < 4 || g->GetNumberOfCells() < 1)
-    throw Error(path.string() + ": empty tetrahedral mesh");
+    throw Error(what + ": empty tetrahedral mesh");
   TetMesh m;
   m.V.resize(g->GetNumberOfPoints(), 3);
   for (vtkIdType i = 0; i < g->GetNumberOfPoints(); ++i) {
@@ -137,11 +128,11 @@ TetMesh readTetMeshVtu(const std::filesystem::path& path)
     m.V.row(i) << p[0], p[1], p[2];
   }
   if (!m.V.allFinite())
-    throw Error(path.string() + ": non-finite node coordinates");
+    throw Error(what + ": non-finite node coordinates");
   m.T.resize(g->GetNumberOfCells(), 4);
   for (vtkIdType c = 0; c < g->GetNumberOfCells(); ++c) {
     if (g->GetCellType(c) != VTK_TETRA)
-      throw Error(path.string() + ": cell " + std::to_string(c) + " is not a tetrahedron (type " +
+      throw Error(what + ": cell " + std::to_string(c) + " is not a tetrahedron (type " +
                   std::to_string(g->GetCellType(c)) + ")");
     vtkCell* cell = g->GetCell(c);
     for (int k = 0; k < 4; ++k)
@@ -153,7 +144,7 @@ TetMesh readTetMeshVtu(const std::filesystem::path& path)
   return m;
 }
 
-void writeTetMeshVtu(const TetMesh& m, const std::filesystem::path& path)
+vtkSmartPointer<vtkUnstructuredGrid> toUnstructuredGrid(const TetMesh& m)
 {
   auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
   auto points = vtkSmartPointer<vtkPoints>::New();
@@ -166,6 +157,25 @@ void writeTetMeshVtu(const TetMesh& m, const std::filesystem::path& path)
     const vtkIdType ids[4] = {m.T(t, 0), m.T(t, 1), m.T(t, 2), m.T(t, 3)};
     grid->InsertNextCell(VTK_TETRA, 4, ids);
   }
+  return grid;
+}
+
+TetMesh readTetMeshVtu(const std::filesystem::path& path)
+{
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw Error(path.string() + ": no such tetrahedral mesh file");
+  auto r = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+  if (!r->CanReadFile(path.c_str()))
+    throw Error(path.string() + ": not a VTK XML unstructured grid (.vtu)");
+  r->SetFileName(path.c_str());
+  r->Update();
+  return toTetMesh(r->GetOutput(), path.string());
+}
+
+void writeTetMeshVtu(const TetMesh& m, const std::filesystem::path& path)
+{
+  auto grid = toUnstructuredGrid(m);
   writeThroughTemporary(path, [&](const std::filesystem::path& tmp) {
     auto w = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
     w->SetFileName(tmp.c_str());

@@ -28,7 +28,14 @@ TextureDeformation textureDeformation(const TriangleMesh& mesh, const FloatImage
   const Eigen::Index n = mesh.V.rows();
   const TextureProjection p = projectToTexture(mesh.V, camera);
   TextureDeformation out;
-  out.visible = visibleVertices(mesh, camera, p);
+  if (o.visibleOnly) {
+    out.visible = visibleVertices(mesh, camera, p);
+  } else { // no depth buffer: every vertex in front of the camera and inside the view counts
+    out.visible.assign(n, false);
+    for (Eigen::Index i = 0; i < n; ++i)
+      out.visible[i] = p.depth(i) > 0 && p.texture(i, 0) >= 0 && p.texture(i, 0) <= 1 && p.texture(i, 1) >= 0 &&
+                       p.texture(i, 1) <= 1;
+  }
   out.weight = Eigen::VectorXd::Zero(n);
   for (Eigen::Index i = 0; i < n; ++i)
     if (p.depth(i) > 0 && (out.visible[i] || !o.visibleOnly))

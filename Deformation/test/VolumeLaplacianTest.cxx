@@ -6,9 +6,14 @@
 #include "tagmesh/deformation/SlabComparison.h"
 #include "tagmesh/deformation/TetMeshing.h"
 #include "tagmesh/deformation/VolumeLaplacianDeformation.h"
+#include "tagmesh/deformation/FemExport.h"
+#include "tagmesh/deformation/vtkTagMeshVolumeLaplacianFilter.h"
 #include "tagmesh/segmentation/Error.h"
 
 #include <gtest/gtest.h>
+#include <vtkExecutive.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
 
 #include <cstdio>
 #include <random>
@@ -164,4 +169,46 @@ TEST(SlabComparison, UniformSurfaceWeightsAlsoLeaveTheBottom)
     EXPECT_NE(results[k].maxTopNormalAngleDeg, cotangent[k].maxTopNormalAngleDeg); // other weights, other shape
   }
   EXPECT_DOUBLE_EQ(results[3].bottomLift, cotangent[3].bottomLift); // the volume methods do not change
+}
+
+TEST(VolumeLaplacianFilter, MatchesTheSolverAndReusesItsFactorisation)
+{
+  const TetMesh box = boxTetMesh({40, 10, 6}, {8, 2, 2});
+  std::vector<int> ids;
+  for (Eigen::Index i = 0; i < box.V.rows(); ++i)
+    if (box.V(i, 0) < 1e-9 || box.V(i, 0) > 40 - 1e-9 || (std::abs(box.V(i, 0) - 20) < 1e-9 && box.V(i, 2) > 6 - 1e-9))
+      ids.push_back(static_cast<int>(i));
+  auto targetsFor = [&](double lift) {
+    Eigen::MatrixX3d t(ids.size(), 3);
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      t.row(static_cast<Eigen::Index>(k)) = box.V.row(ids[k]);
+      if (std::abs(box.V(ids[k], 0) - 20) < 1e-9)
+        t(static_cast<Eigen::Index>(k), 2) += lift;
+    }
+    return t;
+  };
+  auto toPoints = [](const Eigen::MatrixX3d& t) {
+    vtkNew<vtkPoints> p;
+    for (Eigen::Index i = 0; i < t.rows(); ++i)
+      p->InsertNextPoint(t(i, 0), t(i, 1), t(i, 2));
+    return vtkSmartPointer<vtkPoints>(p.GetPointer());
+  };
+  const VolumeLaplacianDeformation solver(box, ids, LaplacianOrder::Bi);
+  vtkNew<vtkTagMeshVolumeLaplacianFilter> f;
+  f->SetInputData(toUnstructuredGrid(box));
+  for (double lift : {2.0, 5.0, -3.0}) {
+    f->SetConstraints(ids, toPoints(targetsFor(lift)));
+    f->Update();
+    const TetMesh out = toTetMesh(f->GetOutput(), "filter output");
+    EXPECT_LE((out.V - solver.solve(targetsFor(lift))).cwiseAbs().maxCoeff(), 1e-9) << lift;
+  }
+  EXPECT_EQ(f->GetFactorizations(), 1); // three drags, one factorisation
+  f->BiLaplacianOff();
+  f->Update();
+  EXPECT_EQ(f->GetFactorizations(), 2);
+  // Mismatched counts: an error, no output.
+  f->SetConstraints(ids, toPoints(targetsFor(1.0).topRows(3)));
+  f->GlobalWarningDisplayOff(); // the error is expected; keep the log clean
+  EXPECT_EQ(f->GetExecutive()->Update(), 0);
+  f->GlobalWarningDisplayOn();
 }

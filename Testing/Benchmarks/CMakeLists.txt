@@ -10,3 +10,6 @@ target_compile_definitions(TagMeshDeformationBenchmarks PRIVATE
 
 add_executable(TagMeshSegmentationSweep SegmentationSweep.cxx)
 target_link_libraries(TagMeshSegmentationSweep PRIVATE TagMeshPhantom TagMesh::Segmentation)
+
+add_executable(TagMeshVolumeSculptBenchmarks VolumeSculptBenchmark.cxx)
+target_link_libraries(TagMeshVolumeSculptBenchmarks PRIVATE TagMesh::Deformation benchmark::benchmark)

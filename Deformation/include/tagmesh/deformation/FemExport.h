@@ -4,6 +4,9 @@
 // nodes, tet4 elements, and the three surfaces as named facet sets).
 #include "tagmesh/deformation/TetMesh.h"
 
+#include <vtkSmartPointer.h>
+#include <vtkUnstructuredGrid.h>
+
 #include <filesystem>
 #include <map>
 #include <string>
@@ -20,6 +23,11 @@ Eigen::MatrixX3i boundaryFaces(const TetMesh& mesh);
 /// surfaces.
 std::map<std::string, Eigen::MatrixX3i> lvSurfaces(const TetMesh& mesh, const Eigen::Vector3d& axis,
                                                    const Eigen::Vector3d& basePoint, double length);
+
+/// A vtkUnstructuredGrid of tetrahedra as a TetMesh (throws Error naming `what` when it is
+/// empty, holds other cell types or has non-finite coordinates), and back.
+TetMesh toTetMesh(vtkUnstructuredGrid* grid, const std::string& what);
+vtkSmartPointer<vtkUnstructuredGrid> toUnstructuredGrid(const TetMesh& mesh);
 
 /// Reads a VTK XML unstructured grid of tetrahedra. Throws Error naming the file when it is
 /// missing, unreadable, empty, holds other cell types, or has non-finite coordinates.

@@ -23,7 +23,7 @@ struct TextureDeformationOptions {
 struct TextureDeformation {
   TriangleMesh mesh;            ///< deformed
   Eigen::VectorXd weight;       ///< W per vertex (0 for vertices that do not move)
-  std::vector<bool> visible;    ///< seen by the camera
+  std::vector<bool> visible;    ///< seen by the camera (without visibleOnly: inside the view, hidden or not)
   Eigen::MatrixX3d displacement; ///< W_i * D_i per vertex
 };
 
