@@ -2,9 +2,12 @@
 // Exit codes: 0 success, 2 bad input (one-line message), 1 internal failure.
 #include "Commands.h"
 
+#include "tagmesh/deformation/VtkMessageCapture.h"
 #include "tagmesh/segmentation/Error.h"
+#include "tagmesh/segmentation/LibraryMessages.h"
 #include "tagmesh/segmentation/Version.h"
 
+#include <cstring>
 #include <iostream>
 #include <malloc.h>
 
@@ -36,6 +39,22 @@ int main(int argc, char** argv)
   tagmesh::app::addDeformCommand(app, global);
   tagmesh::app::addQualityCommand(app, global);
   tagmesh::app::addDemoCommand(app, global);
+  // ITK, GDCM and VTK speak only with --verbose: every problem becomes one error line of ours.
+  bool verbose = false;
+  for (int i = 1; i < argc; ++i)
+    verbose = verbose || !std::strcmp(argv[i], "-v") || !std::strcmp(argv[i], "--verbose");
+  tagmesh::setLibraryMessages(verbose);
+  tagmesh::setVtkMessages(verbose);
+  // CLI11 takes an unknown first word for a missing subcommand: name it.
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+      known = known || sub->get_name() == argv[1];
+    if (!known) {
+      std::cerr << "tagmesh: error: unknown subcommand '" << argv[1] << "' (see tagmesh --help)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -4,6 +4,7 @@ add_subdirectory(Commands)
 add_subdirectory(Segmentation)
 add_subdirectory(Landmarks)
 add_subdirectory(Report)
+add_subdirectory(BadInput)
 
 add_test(NAME Install.DownstreamFindPackage
   COMMAND ${CMAKE_COMMAND}

@@ -3,6 +3,7 @@
 #include "tagmesh/segmentation/CsvTable.h"
 #include "tagmesh/segmentation/Error.h"
 #include "tagmesh/segmentation/OutputStage.h"
+#include "tagmesh/deformation/VtkMessageCapture.h"
 
 #include <Eigen/Geometry>
 #include <vtkCellArray.h>
@@ -168,8 +169,11 @@ TetMesh readTetMeshVtu(const std::filesystem::path& path)
   auto r = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
   if (!r->CanReadFile(path.c_str()))
     throw Error(path.string() + ": not a VTK XML unstructured grid (.vtu)");
+  const VtkMessageCapture messages;
   r->SetFileName(path.c_str());
   r->Update();
+  if (!messages.problems().empty())
+    throw Error(path.string() + ": corrupt or truncated file (" + messages.firstProblem() + ")");
   return toTetMesh(r->GetOutput(), path.string());
 }
 

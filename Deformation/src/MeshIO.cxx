@@ -2,6 +2,7 @@
 
 #include "tagmesh/segmentation/Error.h"
 #include "tagmesh/segmentation/OutputStage.h"
+#include "tagmesh/deformation/VtkMessageCapture.h"
 
 #include <vtkCellArray.h>
 #include <vtkOBJReader.h>
@@ -17,6 +18,7 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <cmath>
+#include <fstream>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -34,6 +36,33 @@ std::string lowerExtension(const fs::path& p)
 
 const char* kFormats = ".vtp, .vtk, .stl, .obj or .ply";
 
+// VTK's STL reader returns the triangles it got from a cut-off file without a word: check
+// that a binary file holds its declared triangles and that a text file ends its solid.
+void checkStlComplete(const fs::path& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string head(80, '\0');
+  in.read(head.data(), 80);
+  const auto size = fs::file_size(path);
+  std::string text;
+  if (head.rfind("solid", 0) == 0) {
+    in.seekg(0);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+    if (text.find("facet") != std::string::npos || text.find("endsolid") != std::string::npos) {
+      if (text.find("endsolid") == std::string::npos)
+        throw Error(path.string() + ": truncated STL text file (no 'endsolid')");
+      return;
+    }
+    in.clear();
+    in.seekg(80);
+  }
+  std::uint32_t n = 0;
+  in.read(reinterpret_cast<char*>(&n), 4);
+  if (size < 84 || size < 84 + 50ull * n)
+    throw Error(path.string() + ": truncated or not an STL file (" + std::to_string(size) + " bytes, " +
+                std::to_string(n) + " triangles declared)");
+}
+
 } // namespace
 
 vtkSmartPointer<vtkPolyData> readPolyData(const fs::path& path)
@@ -49,6 +78,7 @@ vtkSmartPointer<vtkPolyData> readPolyData(const fs::path& path)
     throw Error(path.string() + ": empty mesh file");
   const std::string ext = lowerExtension(path);
   vtkSmartPointer<vtkPolyData> out;
+  const VtkMessageCapture messages; // VTK's complaints about the file, instead of stderr
   if (ext == ".vtp") {
     auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
     if (!r->CanReadFile(path.c_str()))
@@ -66,6 +96,7 @@ vtkSmartPointer<vtkPolyData> readPolyData(const fs::path& path)
     r->Update();
     out = r->GetOutput();
   } else if (ext == ".stl") {
+    checkStlComplete(path);
     auto r = vtkSmartPointer<vtkSTLReader>::New();
     r->SetFileName(path.c_str());
     r->Update();
@@ -85,6 +116,8 @@ vtkSmartPointer<vtkPolyData> readPolyData(const fs::path& path)
   } else {
     throw Error(path.string() + ": unknown mesh extension '" + ext + "' (expected " + kFormats + ")");
   }
+  if (!messages.problems().empty())
+    throw Error(path.string() + ": corrupt or truncated file (" + messages.firstProblem() + ")");
   if (!out || out->GetNumberOfPoints() == 0 || out->GetNumberOfCells() == 0)
     throw Error(path.string() + ": mesh has no points or no cells (empty or unreadable file)");
   for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i) {

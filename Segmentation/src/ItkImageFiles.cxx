@@ -1,7 +1,10 @@
 #include "ItkImageFiles.h"
 
 #include "tagmesh/segmentation/Error.h"
+#include "tagmesh/segmentation/LibraryMessages.h"
 
+#include <gdcmReader.h>
+#include <gdcmTrace.h>
 #include <itkGDCMImageIO.h>
 #include <itkImage.h>
 #include <itkImageFileReader.h>
@@ -93,6 +96,20 @@ void writeDicomImage(const RawImage& image, const DicomTags& tags, const std::st
 
 RawImage readDicomImage(const std::string& file, DicomTags& tags)
 {
+  long long pixelBytes = -1;
+  {
+    // ITK fills an image without pixel data with zeros (GDCM only warns): refuse it here.
+    gdcm::Reader header;
+    header.SetFileName(file.c_str());
+    if (!header.Read())
+      throw Error(file + ": not a readable DICOM file (corrupt or truncated)");
+    const gdcm::DataSet& ds = header.GetFile().GetDataSet();
+    if (!ds.FindDataElement(gdcm::Tag(0x7fe0, 0x0010)))
+      throw Error(file + ": no pixel data (7FE0,0010)");
+    pixelBytes = ds.GetDataElement(gdcm::Tag(0x7fe0, 0x0010)).GetByteValue()
+                     ? static_cast<long long>(ds.GetDataElement(gdcm::Tag(0x7fe0, 0x0010)).GetByteValue()->GetLength())
+                     : -1; // encapsulated (compressed) pixel data: no plain length to check
+  }
   auto io = itk::GDCMImageIO::New();
   auto reader = itk::ImageFileReader<itk::Image<std::uint16_t, 3>>::New();
   reader->SetImageIO(io);
@@ -109,7 +126,14 @@ RawImage readDicomImage(const std::string& file, DicomTags& tags)
     if (itk::ExposeMetaData<std::string>(dict, it->first, v))
       tags[it->first] = trimDicom(v);
   }
-  return fromItk<3>(reader->GetOutput());
+  RawImage raw = fromItk<3>(reader->GetOutput());
+  const auto bits = tags.find("0028|0100");
+  const long long bytesPerPixel = bits != tags.end() ? std::max(1, std::atoi(bits->second.c_str()) / 8) : 2;
+  const long long expected = static_cast<long long>(raw.size[0] * raw.size[1] * raw.size[2]) * bytesPerPixel;
+  if (pixelBytes >= 0 && pixelBytes < expected)
+    throw Error(file + ": pixel data truncated (" + std::to_string(pixelBytes) + " of " + std::to_string(expected) +
+                " bytes)");
+  return raw;
 }
 
 bool isDicomFile(const std::string& file) { return itk::GDCMImageIO::New()->CanReadFile(file.c_str()); }
@@ -149,3 +173,15 @@ RawImage readVolumeImage(const std::string& file, bool meta)
 }
 
 } // namespace tagmesh::detail
+
+namespace tagmesh {
+
+void setLibraryMessages(bool show)
+{
+  itk::Object::SetGlobalWarningDisplay(show);
+  gdcm::Trace::SetWarning(show);
+  gdcm::Trace::SetError(show);
+  gdcm::Trace::SetDebug(false);
+}
+
+} // namespace tagmesh

@@ -95,6 +95,15 @@ DicomFrame readDicomFrame(const fs::path& file)
     throw Error(file.string() + ": missing ImagePositionPatient or ImageOrientationPatient");
   if (tag(tags, "0028|0030").empty())
     throw Error(file.string() + ": missing PixelSpacing");
+  {
+    // GDCM replaces a zero or unreadable spacing by 1 with a warning: check the tag itself.
+    const std::string ps = tag(tags, "0028|0030");
+    char* end = nullptr;
+    const double a = std::strtod(ps.c_str(), &end);
+    const double b = *end == '\\' ? std::strtod(end + 1, nullptr) : std::nan("");
+    if (!(std::isfinite(a) && std::isfinite(b) && a > 0 && b > 0))
+      throw Error(file.string() + ": PixelSpacing (0028,0030) '" + ps + "' is not two positive numbers");
+  }
   if (raw.size[2] != 1)
     throw Error(file.string() + ": multi-frame DICOM is not supported, expected one image per file");
   DicomFrame f;
@@ -208,9 +217,15 @@ std::vector<DicomFrame> readDicomFrames(const fs::path& dir, bool recursive)
   }
   std::sort(files.begin(), files.end());
   std::vector<DicomFrame> frames;
-  for (const auto& f : files)
+  for (const auto& f : files) {
+    std::string ext = f.extension().string();
+    for (char& c : ext)
+      c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (detail::isDicomFile(f.string()))
       frames.push_back(readDicomFrame(f));
+    else if (ext == ".dcm" || ext == ".ima")
+      throw Error(f.string() + ": not a readable DICOM file (corrupt, truncated or another format)");
+  }
   if (frames.empty())
     throw Error(dir.string() + ": no DICOM images found");
   return frames;
