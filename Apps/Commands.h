@@ -27,5 +27,6 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global);
 void addSlabCommand(CLI::App& app, const GlobalOptions& global);
 void addDeformVolumeCommand(CLI::App& app, const GlobalOptions& global);
 void addSculptCommand(CLI::App& app, const GlobalOptions& global);
+void addRepairMeshCommand(CLI::App& app, const GlobalOptions& global);
 
 } // namespace tagmesh::app

@@ -6,6 +6,7 @@
 #include "tagmesh/deformation/IsotropicRemeshing.h"
 #include "tagmesh/deformation/LandmarkEmbedding.h"
 #include "tagmesh/deformation/MeshIO.h"
+#include "tagmesh/deformation/SurfaceValidation.h"
 #include "tagmesh/deformation/QualityReport.h"
 #include "tagmesh/deformation/SurfaceDistance.h"
 #include "tagmesh/deformation/TetEmbedding.h"
@@ -173,6 +174,7 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   report(0.66, "model");
   auto t = std::chrono::steady_clock::now();
   const TriangleMesh input = readTriangleMesh(r.model);
+  requireClosedSurface(input, r.model.string());
   TriangleMesh model = input;
   const double inputQuality = qualityStats(radiusRatios(input)).mean;
   const bool remeshed = r.remeshModel && inputQuality < 0.9;

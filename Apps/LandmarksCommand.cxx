@@ -3,6 +3,7 @@
 #include "Commands.h"
 
 #include "tagmesh/deformation/MeshIO.h"
+#include "tagmesh/deformation/SurfaceValidation.h"
 #include "tagmesh/landmarks/ExternalContours.h"
 #include "tagmesh/landmarks/LandmarkPairing.h"
 #include "tagmesh/landmarks/LandmarkPointSets.h"
@@ -100,6 +101,7 @@ void addLandmarksCommand(CLI::App& app, const GlobalOptions& global)
     const std::vector<SliceContours> slices =
         groupSliceContours(readExternalContours(a->contours, columns), a->frame, columns.roles);
     const TriangleMesh model = readTriangleMesh(a->model);
+    requireClosedSurface(model, a->model);
     const LandmarkSet set = pairLandmarks(slices, model.V, model.F, a->o);
 
     OutputStage stage(a->out);

@@ -38,6 +38,7 @@ int main(int argc, char** argv)
   tagmesh::app::addCompareCommand(app, global);
   tagmesh::app::addDeformCommand(app, global);
   tagmesh::app::addQualityCommand(app, global);
+  tagmesh::app::addRepairMeshCommand(app, global);
   tagmesh::app::addDemoCommand(app, global);
   // ITK, GDCM and VTK speak only with --verbose: every problem becomes one error line of ours.
   bool verbose = false;

@@ -1,5 +1,7 @@
 #include "tagmesh/deformation/MeshIO.h"
 
+#include "MeshFileChecks.h"
+
 #include "tagmesh/segmentation/Error.h"
 #include "tagmesh/segmentation/OutputStage.h"
 #include "tagmesh/deformation/VtkMessageCapture.h"
@@ -36,33 +38,6 @@ std::string lowerExtension(const fs::path& p)
 
 const char* kFormats = ".vtp, .vtk, .stl, .obj or .ply";
 
-// VTK's STL reader returns the triangles it got from a cut-off file without a word: check
-// that a binary file holds its declared triangles and that a text file ends its solid.
-void checkStlComplete(const fs::path& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::string head(80, '\0');
-  in.read(head.data(), 80);
-  const auto size = fs::file_size(path);
-  std::string text;
-  if (head.rfind("solid", 0) == 0) {
-    in.seekg(0);
-    text.assign(std::istreambuf_iterator<char>(in), {});
-    if (text.find("facet") != std::string::npos || text.find("endsolid") != std::string::npos) {
-      if (text.find("endsolid") == std::string::npos)
-        throw Error(path.string() + ": truncated STL text file (no 'endsolid')");
-      return;
-    }
-    in.clear();
-    in.seekg(80);
-  }
-  std::uint32_t n = 0;
-  in.read(reinterpret_cast<char*>(&n), 4);
-  if (size < 84 || size < 84 + 50ull * n)
-    throw Error(path.string() + ": truncated or not an STL file (" + std::to_string(size) + " bytes, " +
-                std::to_string(n) + " triangles declared)");
-}
-
 } // namespace
 
 vtkSmartPointer<vtkPolyData> readPolyData(const fs::path& path)
@@ -89,6 +64,7 @@ vtkSmartPointer<vtkPolyData> readPolyData(const fs::path& path)
       throw Error(path.string() + ": corrupt VTK XML PolyData file");
     out = r->GetOutput();
   } else if (ext == ".vtk") {
+    detail::checkLegacyVtkComplete(path);
     auto r = vtkSmartPointer<vtkPolyDataReader>::New();
     r->SetFileName(path.c_str());
     if (!r->IsFilePolyData())
@@ -96,7 +72,7 @@ vtkSmartPointer<vtkPolyData> readPolyData(const fs::path& path)
     r->Update();
     out = r->GetOutput();
   } else if (ext == ".stl") {
-    checkStlComplete(path);
+    detail::checkStlComplete(path);
     auto r = vtkSmartPointer<vtkSTLReader>::New();
     r->SetFileName(path.c_str());
     r->Update();
@@ -110,6 +86,7 @@ vtkSmartPointer<vtkPolyData> readPolyData(const fs::path& path)
     auto r = vtkSmartPointer<vtkPLYReader>::New();
     if (!r->CanReadFile(path.c_str()))
       throw Error(path.string() + ": not a PLY file");
+    detail::checkPlyComplete(path);
     r->SetFileName(path.c_str());
     r->Update();
     out = r->GetOutput();
@@ -191,6 +168,10 @@ TriangleMesh toTriangleMesh(vtkPolyData* mesh, const std::string& what)
     if (npts != 3)
       throw Error(what + ": cell " + std::to_string(c) + " has " + std::to_string(npts) +
                   " vertices, expected triangles only");
+    for (int k = 0; k < 3; ++k)
+      if (ids[k] < 0 || ids[k] >= mesh->GetNumberOfPoints())
+        throw Error(what + ": cell " + std::to_string(c) + " refers to point " + std::to_string(ids[k]) + " of " +
+                    std::to_string(mesh->GetNumberOfPoints()));
     m.F.row(c) << static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]);
   }
   if (m.F.rows() == 0)

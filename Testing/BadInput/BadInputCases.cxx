@@ -8,6 +8,7 @@
 #include <vtkCellType.h>
 #include <vtkPoints.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include <fcntl.h>
@@ -158,19 +159,33 @@ std::vector<Case> makeCases()
   const std::string lm = "landmarks --contours {fx}/seg/contours.csv --model {case}/m.vtk -o {out}";
   add("mesh_points_only", lm, "m.vtk", [](auto d, auto) { legacyVtk(d / "m.vtk", kTetV, {}); });
   add("mesh_lines_only", lm, "m.vtk", [](auto d, auto) { legacyVtk(d / "m.vtk", kTetV, {{0, 1}, {1, 2}}, "LINES"); });
-  add("mesh_quads", lm, "not a triangle", [](auto d, auto) {
+  add("mesh_quads", lm, "expected triangles only", [](auto d, auto) {
     legacyVtk(d / "m.vtk", {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 1, 2, 3}});
   });
-  add("mesh_nan_coordinate", lm, "non-finite", [](auto d, auto) {
+  add("mesh_nan_text", lm, "m.vtk", [](auto d, auto) { // "nan" in a text file: a parse error
     auto V = kTetV;
     V[2][1] = std::nan("");
     legacyVtk(d / "m.vtk", V, kTetF);
   });
-  add("mesh_inf_coordinate", lm, "non-finite", [](auto d, auto) {
-    auto V = kTetV;
-    V[3][2] = std::numeric_limits<double>::infinity();
-    legacyVtk(d / "m.vtk", V, kTetF);
-  });
+  auto binaryMesh = [](double bad) {
+    return [bad](const fs::path& d, const fs::path&) {
+      TriangleMesh m;
+      m.V.resize(4, 3);
+      for (int i = 0; i < 4; ++i)
+        m.V.row(i) << kTetV[i][0], kTetV[i][1], kTetV[i][2];
+      m.F.resize(4, 3);
+      for (int f = 0; f < 4; ++f)
+        m.F.row(f) << kTetF[f][0], kTetF[f][1], kTetF[f][2];
+      m.V(2, 1) = bad;
+      auto w = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+      w->SetInputData(toPolyData(m));
+      w->SetFileName((d / "m.vtp").c_str());
+      w->Write();
+    };
+  };
+  const std::string lmVtp = "landmarks --contours {fx}/seg/contours.csv --model {case}/m.vtp -o {out}";
+  add("mesh_nan_coordinate", lmVtp, "non-finite", binaryMesh(std::nan("")));
+  add("mesh_inf_coordinate", lmVtp, "non-finite", binaryMesh(std::numeric_limits<double>::infinity()));
   add("mesh_duplicate_vertices", lm, "duplicate vertices", [](auto d, auto) {
     auto V = kTetV;
     V.push_back(V[0]); // vertex 4 = vertex 0: the surface is cut open there
@@ -225,7 +240,7 @@ std::vector<Case> makeCases()
                                                      "slice,frame,label,index,x,y,u,v"));
   add("contours_not_a_number", ct, "c.csv", contours([](auto& r, int i) { if (i == 5) r[4] = "abc"; return true; }));
   add("contours_nan", ct, "c.csv", contours([](auto& r, int i) { if (i == 5) r[4] = "nan"; return true; }));
-  add("contours_too_few_points", ct, "fewer than 3", contours([](auto& r, int) {
+  add("contours_too_few_points", ct, "at least 3 points", contours([](auto& r, int) {
         return !(r[0] == "SA02" && r[1] == "0" && r[2] == "endo" && std::stoi(r[3]) > 1);
       }));
   add("contours_unknown_label", ct, "label", contours([](auto& r, int i) { if (i == 3) r[2] = "middle"; return true; }));
@@ -261,7 +276,7 @@ std::vector<Case> makeCases()
       "id,label,slice,model_x,model_y,model_z,image_x,image_y,triangle,bary_u,bary_v,index"));
   add("landmarks_not_a_number", dl, "l.csv", landmarks([](auto& r, int i) { if (i == 2) r[6] = "x1"; return true; }));
   add("landmarks_nan", dl, "l.csv", landmarks([](auto& r, int i) { if (i == 2) r[7] = "nan"; return true; }));
-  add("landmarks_too_few", dl, "landmarks", landmarks([](auto&, int i) { return i < 2; }));
+  add("landmarks_too_few", dl, "landmark pairs", landmarks([](auto&, int i) { return i < 2; }));
   add("landmarks_triangle_out_of_range", dl, "triangle", landmarks([](auto& r, int i) { if (i == 4) r[9] = "999999"; return true; }));
   add("landmarks_negative_triangle", dl, "triangle", landmarks([](auto& r, int i) { if (i == 4) r[9] = "-5"; return true; }));
   add("landmarks_barycentric_out_of_range", dl, "barycentric", landmarks([](auto& r, int i) {
@@ -275,14 +290,14 @@ std::vector<Case> makeCases()
         r[8] = std::to_string(-1.0 * i);
         return true;
       }));
-  add("landmarks_coincident", dl, "coincident", landmarks([](auto& r, int) {
+  add("landmarks_coincident", dl, "coincide", landmarks([](auto& r, int) {
         r[6] = "5";
         r[7] = "5";
         r[8] = "5";
         return true;
       }));
   add("landmarks_duplicate_id", dl, "id", landmarks([](auto& r, int i) { if (i == 3) r[0] = "1"; return true; }));
-  add("landmarks_far_from_model", dl, "max-offset", landmarks([](auto& r, int i) {
+  add("landmarks_far_from_model", dl, "mm from the model surface", landmarks([](auto& r, int i) {
         if (i == 6)
           r[3] = std::to_string(std::stod(r[3]) + 30);
         return true;
@@ -425,7 +440,7 @@ std::vector<Case> makeCases()
   add("sculpt_unknown_blur", sc + square + " --move 0 0 1 --blur box -o {out}", "--blur");
   add("sculpt_camera_coincident", "sculpt --mesh {fx}/model.vtp --camera-position 0 0 0 --focal-point 0 0 0" + square +
       " --move 0 0 1 -o {out}", "coincide");
-  add("sculpt_view_up_along_view", sc + " --view-up 0 1 0" + square + " --move 0 0 1 -o {out}", "view up");
+  add("sculpt_view_up_along_view", "sculpt --mesh {fx}/model.vtp --camera-position 0 -250 -47 --focal-point 0 0 -47 --view-up 0 1 0" + square + " --move 0 0 1 -o {out}", "view up");
   add("sculpt_region_off_mesh", sc + " --polygon 0 0 20 0 20 20 --move 0 0 1 -o {out}", "covers no vertex");
   add("sculpt_mask_missing", sc + " --mask {case}/none.png --move 0 0 1 -o {out}", "none.png");
   add("sculpt_mask_not_an_image", sc + " --mask {case}/m.png --move 0 0 1 -o {out}", "m.png",

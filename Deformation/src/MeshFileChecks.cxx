@@ -1,0 +1,233 @@
+#include "MeshFileChecks.h"
+
+#include "tagmesh/segmentation/Error.h"
+
+#include <cctype>
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace tagmesh::detail {
+namespace {
+
+std::string readAll(const fs::path& p)
+{
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::string upper(std::string s)
+{
+  for (char& c : s)
+    c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::vector<std::string> words(const std::string& line)
+{
+  std::istringstream s(line);
+  std::vector<std::string> w;
+  for (std::string x; s >> x;)
+    w.push_back(x);
+  return w;
+}
+
+long long count(const std::string& word, const fs::path& path, const std::string& what)
+{
+  char* end = nullptr;
+  const long long n = std::strtoll(word.c_str(), &end, 10);
+  if (word.empty() || *end || n < 0 || n > (1ll << 40))
+    throw Error(path.string() + ": " + what + " count '" + word + "' is not a valid number");
+  return n;
+}
+
+std::size_t typeSize(const std::string& type)
+{
+  const std::string t = upper(type);
+  if (t == "CHAR" || t == "UCHAR" || t == "INT8" || t == "UINT8" || t == "BIT")
+    return 1;
+  if (t == "SHORT" || t == "USHORT" || t == "INT16" || t == "UINT16")
+    return 2;
+  if (t == "INT" || t == "UINT" || t == "INT32" || t == "UINT32" || t == "FLOAT" || t == "FLOAT32")
+    return 4;
+  if (t == "DOUBLE" || t == "FLOAT64" || t == "LONG" || t == "ULONG" || t == "VTKTYPEINT64" || t == "VTKTYPEUINT64" ||
+      t == "INT64" || t == "UINT64")
+    return 8;
+  return 0;
+}
+
+// A cursor over a legacy VTK file: lines of keywords, then ASCII numbers or binary blocks.
+struct Cursor {
+  const std::string& buf;
+  const fs::path& path;
+  bool binary;
+  std::size_t pos = 0;
+
+  bool line(std::string& out)
+  {
+    while (pos < buf.size() && (buf[pos] == '\n' || buf[pos] == '\r' || buf[pos] == ' ' || buf[pos] == '\t'))
+      ++pos;
+    if (pos >= buf.size())
+      return false;
+    const std::size_t e = buf.find('\n', pos);
+    out = buf.substr(pos, (e == std::string::npos ? buf.size() : e) - pos);
+    pos = e == std::string::npos ? buf.size() : e + 1;
+    return true;
+  }
+  void values(long long n, std::size_t size, const std::string& what)
+  {
+    if (binary) {
+      if (size == 0)
+        throw Error(path.string() + ": unknown data type in the " + what + " section");
+      if (pos + static_cast<std::size_t>(n) * size > buf.size())
+        throw Error(path.string() + ": truncated legacy VTK file (the " + what + " section is cut off)");
+      pos += static_cast<std::size_t>(n) * size;
+      return;
+    }
+    for (long long k = 0; k < n; ++k) {
+      while (pos < buf.size() && std::isspace(static_cast<unsigned char>(buf[pos])))
+        ++pos;
+      if (pos >= buf.size())
+        throw Error(path.string() + ": truncated legacy VTK file (the " + what + " section is cut off)");
+      while (pos < buf.size() && !std::isspace(static_cast<unsigned char>(buf[pos])))
+        ++pos;
+    }
+  }
+};
+
+} // namespace
+
+void checkStlComplete(const fs::path& path)
+{
+  const std::string s = readAll(path);
+  if (s.rfind("solid", 0) == 0 && (s.find("facet") != std::string::npos || s.find("endsolid") != std::string::npos)) {
+    if (s.find("endsolid") == std::string::npos)
+      throw Error(path.string() + ": truncated STL text file (no 'endsolid')");
+    return;
+  }
+  if (s.size() < 84)
+    throw Error(path.string() + ": truncated or not an STL file (" + std::to_string(s.size()) + " bytes)");
+  std::uint32_t n = 0;
+  for (int k = 0; k < 4; ++k)
+    n |= static_cast<std::uint32_t>(static_cast<unsigned char>(s[80 + k])) << (8 * k);
+  if (s.size() < 84 + 50ull * n)
+    throw Error(path.string() + ": truncated or not an STL file (" + std::to_string(s.size()) + " bytes for " +
+                std::to_string(n) + " declared triangles)");
+}
+
+void checkLegacyVtkComplete(const fs::path& path)
+{
+  const std::string buf = readAll(path);
+  if (buf.rfind("# vtk DataFile", 0) != 0)
+    throw Error(path.string() + ": not a legacy VTK file (no '# vtk DataFile' header)");
+  std::size_t p = 0;
+  std::string l1, l2, l3;
+  auto rawLine = [&](std::string& out) {
+    const std::size_t e = buf.find('\n', p);
+    if (e == std::string::npos)
+      throw Error(path.string() + ": truncated legacy VTK file (header)");
+    out = buf.substr(p, e - p);
+    p = e + 1;
+  };
+  rawLine(l1);
+  rawLine(l2);
+  rawLine(l3);
+  const std::string mode = upper(words(l3).empty() ? "" : words(l3)[0]);
+  if (mode != "ASCII" && mode != "BINARY")
+    throw Error(path.string() + ": legacy VTK file is neither ASCII nor BINARY");
+  Cursor c{buf, path, mode == "BINARY", p};
+  std::string line;
+  while (c.line(line)) {
+    const auto w = words(line);
+    if (w.empty())
+      continue;
+    const std::string kw = upper(w[0]);
+    if (kw == "DATASET")
+      continue;
+    if (kw == "POINTS") {
+      if (w.size() < 3)
+        throw Error(path.string() + ": malformed POINTS line");
+      c.values(3 * count(w[1], path, "point"), typeSize(w[2]), "POINTS");
+    } else if (kw == "VERTICES" || kw == "LINES" || kw == "POLYGONS" || kw == "TRIANGLE_STRIPS") {
+      if (w.size() < 3)
+        throw Error(path.string() + ": malformed " + kw + " line");
+      const long long a = count(w[1], path, kw), b = count(w[2], path, kw);
+      const std::size_t save = c.pos;
+      std::string next;
+      if (c.line(next) && upper(words(next).empty() ? "" : words(next)[0]) == "OFFSETS") { // VTK 5.1 layout
+        c.values(a, typeSize(words(next).size() > 1 ? words(next)[1] : ""), kw + " offsets");
+        if (!c.line(next) || upper(words(next).empty() ? "" : words(next)[0]) != "CONNECTIVITY")
+          throw Error(path.string() + ": truncated legacy VTK file (" + kw + " connectivity missing)");
+        c.values(b, typeSize(words(next).size() > 1 ? words(next)[1] : ""), kw + " connectivity");
+      } else {
+        c.pos = save;
+        c.values(b, 4, kw);
+      }
+    } else {
+      return; // point or cell data follow: VTK's own messages cover those
+    }
+  }
+}
+
+void checkPlyComplete(const fs::path& path)
+{
+  const std::string buf = readAll(path);
+  if (buf.rfind("ply", 0) != 0)
+    throw Error(path.string() + ": not a PLY file (no 'ply' magic)");
+  const std::size_t end = buf.find("end_header");
+  if (end == std::string::npos)
+    throw Error(path.string() + ": truncated PLY file (no 'end_header')");
+  const std::size_t body = buf.find('\n', end);
+  if (body == std::string::npos)
+    throw Error(path.string() + ": truncated PLY file (header)");
+  std::istringstream header(buf.substr(0, end));
+  std::string line, format;
+  struct Element {
+    std::string name;
+    long long n = 0;
+    std::size_t bytes = 0; // minimal bytes per element
+  };
+  std::vector<Element> elements;
+  while (std::getline(header, line)) {
+    const auto w = words(line);
+    if (w.empty())
+      continue;
+    if (w[0] == "format" && w.size() > 1)
+      format = w[1];
+    else if (w[0] == "element" && w.size() > 2)
+      elements.push_back({w[1], count(w[2], path, "element " + w[1]), 0});
+    else if (w[0] == "property" && !elements.empty()) {
+      Element& e = elements.back();
+      if (w.size() > 4 && w[1] == "list") // count, then (for faces, at least a triangle of) items
+        e.bytes += typeSize(w[2]) + (e.name == "face" ? 3 * typeSize(w[3]) : 0);
+      else if (w.size() > 2)
+        e.bytes += typeSize(w[1]);
+    }
+  }
+  const std::size_t have = buf.size() - (body + 1);
+  if (format == "ascii") {
+    long long rows = 0, lines = 0;
+    for (const Element& e : elements)
+      rows += e.n;
+    std::istringstream rest(buf.substr(body + 1));
+    while (std::getline(rest, line))
+      lines += !words(line).empty();
+    if (lines < rows)
+      throw Error(path.string() + ": truncated PLY file (" + std::to_string(lines) + " of " + std::to_string(rows) +
+                  " element lines)");
+    return;
+  }
+  std::size_t need = 0;
+  for (const Element& e : elements)
+    need += static_cast<std::size_t>(e.n) * e.bytes;
+  if (have < need)
+    throw Error(path.string() + ": truncated PLY file (" + std::to_string(have) + " of at least " +
+                std::to_string(need) + " data bytes)");
+}
+
+} // namespace tagmesh::detail
