@@ -12,6 +12,7 @@
 #include "tagmesh/landmarks/ExternalContours.h"
 #include "tagmesh/segmentation/CsvTable.h"
 #include "tagmesh/segmentation/Error.h"
+#include "tagmesh/segmentation/OutputStage.h"
 
 #include <nlohmann/json.hpp>
 
@@ -51,6 +52,7 @@ void addBuildModelCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("--reference", a->reference, "A reference surface (e.g. the phantom's truth) to report the distance to");
   cmd->add_flag("--json", a->json, "Print the summary as JSON");
   cmd->callback([a, &global]() {
+    refuseOutputOverInputs(a->out, {a->contours, a->mapping, a->reference});
     const auto t0 = std::chrono::steady_clock::now();
     ProgressBar bar(global.quiet);
     const std::filesystem::path out(a->out);

@@ -40,7 +40,9 @@ void addCompareCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("result", args->result, "Folder with contours.csv and markers.csv")->required();
   cmd->add_option("reference", args->reference, "Folder with the reference contours.csv and markers.csv")->required();
   cmd->add_option("--frames", args->frames, "Frames to report (default: all)");
-  cmd->add_option("--radius", args->radius, "Marker pairing radius, pixels")->capture_default_str();
+  cmd->add_option("--radius", args->radius, "Marker pairing radius, pixels")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->callback([args, &global]() {
     const fs::path R(args->result), T(args->reference);
     const auto contours = compareContours(readContours(R / "contours.csv"), readContours(T / "contours.csv"));

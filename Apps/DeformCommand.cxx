@@ -58,6 +58,7 @@ void addDeformCommand(CLI::App& app, const GlobalOptions& global)
       ->capture_default_str();
   cmd->add_flag("--json", a->json, "Print the summary as JSON");
   cmd->callback([a, &global]() {
+    refuseOutputOverInputs(a->out, {a->model, a->landmarks});
     const LsoTarget target = a->target == "zero" ? LsoTarget::Zero
                              : a->target == "normal" ? LsoTarget::NormalProjected
                                                      : LsoTarget::CotangentNormals;

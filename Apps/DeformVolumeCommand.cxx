@@ -77,6 +77,7 @@ void addDeformVolumeCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("-o,--output", a->out, "Output folder")->required();
   cmd->add_flag("--json", a->json, "Print the summary as JSON");
   cmd->callback([a, &global]() {
+    refuseOutputOverInputs(a->out, {a->mesh});
     const auto t0 = std::chrono::steady_clock::now();
     const std::filesystem::path in(a->mesh);
     TetMesh mesh;

@@ -6,6 +6,7 @@
 
 #include "tagmesh/segmentation/CsvTable.h"
 #include "tagmesh/segmentation/Error.h"
+#include "tagmesh/segmentation/OutputStage.h"
 
 #include <iostream>
 
@@ -62,7 +63,8 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("--mapping", a->mapping, "JSON column/label/role mapping of a foreign contour table (docs/formats.md)");
   cmd->add_option("--model", a->model, "Generic model (default: ExampleData/lv_model.vtp)");
   cmd->add_option("-o,--output", a->out, "Output folder")->required();
-  cmd->add_option("--frame", a->frame, "Frame to fit (default: end-diastole; with --contours 0)");
+  cmd->add_option("--frame", a->frame, "Frame to fit (default: end-diastole; with --contours 0)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--truth", a->truth, "A true surface to score the fit against (e.g. truth/surface_f00.vtp)");
   cmd->add_flag("--keep-model-mesh", a->keepModelMesh, "Do not remesh a generic model of poor triangle quality");
   cmd->add_option("--sa-points", a->request.landmarks.shortAxisPoints, "Landmarks per short-axis contour")
@@ -84,6 +86,7 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_flag("--no-fem", a->noFem, "Do not build the tetrahedral FEM mesh");
   cmd->add_flag("--json", a->json, "Print the summary as JSON");
   cmd->callback([a, &global]() {
+    refuseOutputOverInputs(a->out, {a->study, a->contours, a->mapping, a->model, a->truth});
     if (a->study.empty() == a->contours.empty())
       throw Error("fit: give either a study or --contours");
     FitRequest r = a->request;

@@ -21,7 +21,9 @@ void addGenericModelCommand(CLI::App& app, const GlobalOptions& global)
   auto out = std::make_shared<std::string>();
   auto vertices = std::make_shared<int>(2800);
   cmd->add_option("-o,--output", *out, "Mesh file (.vtp, .vtk, .stl, .obj, .ply)")->required();
-  cmd->add_option("--vertices", *vertices, "Target vertex count")->capture_default_str();
+  cmd->add_option("--vertices", *vertices, "Target vertex count")
+      ->check(CLI::Range(200, 200000))
+      ->capture_default_str();
   cmd->callback([out, vertices, &global]() {
     const std::filesystem::path p(*out);
     std::error_code ec;

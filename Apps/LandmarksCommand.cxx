@@ -75,6 +75,7 @@ void addLandmarksCommand(CLI::App& app, const GlobalOptions& global)
       ->expected(3);
   cmd->add_flag("--json", a->json, "Print the summary as JSON");
   cmd->callback([a, &global]() {
+    refuseOutputOverInputs(a->out, {a->contours, a->model, a->mapping});
     ContourColumns columns = a->mapping.empty() ? ContourColumns{} : readContourColumns(a->mapping);
     for (const std::string& s : a->columns) {
       const auto [field, column] = splitPair(s, "--column");

@@ -161,6 +161,7 @@ void addSculptCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("-o,--output", a->out, "Output folder")->required();
   cmd->add_flag("--json", a->json, "Print the summary as JSON");
   cmd->callback([a, &global, polygon, mask, move, normal]() {
+    refuseOutputOverInputs(a->out, {a->mesh, a->mask});
     if (polygon->count() == 0 && mask->count() == 0)
       throw Error("sculpt: give the region as --polygon or --mask");
     if (move->count() == 0 && normal->count() == 0)

@@ -42,6 +42,7 @@ void addSegmentCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_flag("--no-pictures", args->noPictures, "Do not draw the ED/ES slice pictures");
   cmd->add_flag("--json", args->json, "Print the summary as JSON");
   cmd->callback([args, &global]() {
+    refuseOutputOverInputs(args->out, {args->study, args->initContours});
     const auto t0 = std::chrono::steady_clock::now();
     ProgressBar bar(global.quiet);
     const Study study = loadStudy(args->study, [&](double f) { bar.update("reading", 0.1 * f); });

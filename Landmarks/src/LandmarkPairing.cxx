@@ -133,8 +133,14 @@ LandmarkSet pairLandmarks(const std::vector<SliceContours>& slices, const Eigen:
           continue;
         const Eigen::MatrixX3d& P = endo ? s.endo : s.epi;
         const CutPolyline& M = endo ? *modelEndo : *modelEpi;
-        const auto qi = closedContourSamples(P, im, imageCentre, o.shortAxisPoints);
-        const auto qm = closedContourSamples(M.points, mo, modelCentre, o.shortAxisPoints);
+        std::vector<ArcPosition> qi, qm;
+        try {
+          qi = closedContourSamples(P, im, imageCentre, o.shortAxisPoints);
+        } catch (const Error& e) {
+          throw Error(where + " " + (endo ? "endo" : "epi") + ": " + e.what() +
+                      " (a long-axis slice taken for short-axis? name the roles with --mapping)");
+        }
+        qm = closedContourSamples(M.points, mo, modelCentre, o.shortAxisPoints);
         for (int k = 0; k < o.shortAxisPoints; ++k)
           add(s, endo ? "endo" : "epi", k, pointAt(P, qi[k]), modelSample(M, qm[k]));
       }

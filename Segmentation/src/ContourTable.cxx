@@ -18,6 +18,9 @@ std::vector<ContourPoint> readContours(const std::filesystem::path& path)
     ContourPoint p;
     p.slice = t.text(r, cs);
     p.frame = static_cast<int>(t.integer(r, cf));
+    if (p.frame < 0)
+      throw Error(path.string() + ": row " + std::to_string(r + 1) + ", column 'frame': " + std::to_string(p.frame) +
+                  " is negative");
     p.label = t.text(r, cl);
     if (p.label != "endo" && p.label != "epi")
       throw Error(path.string() + ": row " + std::to_string(r + 1) + ", column 'label': expected endo or epi, found '" +

@@ -4,6 +4,7 @@
 #include "tagmesh/segmentation/LibraryMessages.h"
 
 #include <gdcmReader.h>
+#include <zlib.h>
 #include <gdcmTrace.h>
 #include <itkGDCMImageIO.h>
 #include <itkImage.h>
@@ -14,6 +15,8 @@
 #include <itkNiftiImageIO.h>
 
 #include <algorithm>
+#include <cstring>
+#include <filesystem>
 
 namespace tagmesh::detail {
 namespace {
@@ -71,6 +74,66 @@ std::string trimDicom(std::string v)
   return v;
 }
 
+// NIfTI-1 (optionally gzipped) holds its 348-byte header and all its voxels. ITK's NIfTI
+// library prints its own complaints and reads what a cut-off .nii.gz holds without an error.
+void checkNiftiComplete(const std::string& file)
+{
+  gzFile gz = gzopen(file.c_str(), "rb");
+  if (!gz)
+    throw Error(file + ": cannot open the NIfTI file");
+  unsigned char h[348];
+  const int got = gzread(gz, h, sizeof h);
+  if (got != static_cast<int>(sizeof h)) {
+    gzclose(gz);
+    throw Error(file + ": not a NIfTI-1 file (shorter than its 348-byte header)");
+  }
+  auto i32 = [&](int at, bool swap) {
+    std::uint32_t v = 0;
+    for (int k = 0; k < 4; ++k)
+      v |= static_cast<std::uint32_t>(h[at + (swap ? 3 - k : k)]) << (8 * k);
+    return static_cast<std::int32_t>(v);
+  };
+  const bool swap = i32(0, false) != 348;
+  if (i32(0, swap) != 348 || !(h[344] == 'n' && (h[345] == '+' || h[345] == 'i') && h[346] == '1')) {
+    gzclose(gz);
+    throw Error(file + ": not a NIfTI-1 file (bad header size or magic)");
+  }
+  auto i16 = [&](int at) {
+    const std::uint16_t v = swap ? static_cast<std::uint16_t>(h[at] << 8 | h[at + 1])
+                                 : static_cast<std::uint16_t>(h[at + 1] << 8 | h[at]);
+    return static_cast<std::int16_t>(v);
+  };
+  const int rank = i16(40), bitpix = i16(72);
+  if (rank < 1 || rank > 7 || bitpix <= 0 || bitpix % 8) {
+    gzclose(gz);
+    throw Error(file + ": NIfTI header with " + std::to_string(rank) + " dimensions and " + std::to_string(bitpix) +
+                " bits per voxel is not an image TagMesh reads");
+  }
+  long long voxels = 1;
+  for (int d = 1; d <= rank; ++d) {
+    const int n = i16(40 + 2 * d);
+    if (n < 1) {
+      gzclose(gz);
+      throw Error(file + ": NIfTI dimension " + std::to_string(d) + " is " + std::to_string(n));
+    }
+    voxels *= n;
+  }
+  float offset = 0;
+  std::uint32_t raw = static_cast<std::uint32_t>(i32(108, swap));
+  std::memcpy(&offset, &raw, sizeof offset);
+  const long long need = static_cast<long long>(std::max(352.f, offset)) + voxels * (bitpix / 8) - 348;
+  long long have = 0;
+  std::vector<char> buf(1 << 16);
+  for (int n; have < need && (n = gzread(gz, buf.data(), static_cast<unsigned>(buf.size()))) > 0;)
+    have += n;
+  int err = 0;
+  gzerror(gz, &err);
+  gzclose(gz);
+  if (have < need || err < 0)
+    throw Error(file + ": truncated NIfTI file (" + std::to_string(have + 348) + " of " + std::to_string(need + 348) +
+                " bytes)");
+}
+
 } // namespace
 
 void writeDicomImage(const RawImage& image, const DicomTags& tags, const std::string& file)
@@ -96,11 +159,12 @@ void writeDicomImage(const RawImage& image, const DicomTags& tags, const std::st
 
 RawImage readDicomImage(const std::string& file, DicomTags& tags)
 {
-  long long pixelBytes = -1;
+  long long pixelBytes = -1, fileBytes = 0;
   {
     // ITK fills an image without pixel data with zeros (GDCM only warns): refuse it here.
     gdcm::Reader header;
     header.SetFileName(file.c_str());
+    fileBytes = static_cast<long long>(std::filesystem::file_size(file));
     if (!header.Read())
       throw Error(file + ": not a readable DICOM file (corrupt or truncated)");
     const gdcm::DataSet& ds = header.GetFile().GetDataSet();
@@ -130,9 +194,9 @@ RawImage readDicomImage(const std::string& file, DicomTags& tags)
   const auto bits = tags.find("0028|0100");
   const long long bytesPerPixel = bits != tags.end() ? std::max(1, std::atoi(bits->second.c_str()) / 8) : 2;
   const long long expected = static_cast<long long>(raw.size[0] * raw.size[1] * raw.size[2]) * bytesPerPixel;
-  if (pixelBytes >= 0 && pixelBytes < expected)
-    throw Error(file + ": pixel data truncated (" + std::to_string(pixelBytes) + " of " + std::to_string(expected) +
-                " bytes)");
+  if ((pixelBytes >= 0 && pixelBytes < expected) || (pixelBytes >= 0 && fileBytes < expected))
+    throw Error(file + ": pixel data truncated (" + std::to_string(std::min(pixelBytes, fileBytes)) + " of " +
+                std::to_string(expected) + " bytes)");
   return raw;
 }
 
@@ -157,6 +221,8 @@ void writeVolumeImage(const RawImage& image, const std::string& file, bool meta)
 
 RawImage readVolumeImage(const std::string& file, bool meta)
 {
+  if (!meta)
+    checkNiftiComplete(file);
   auto reader = itk::ImageFileReader<itk::Image<std::uint16_t, 4>>::New();
   if (meta)
     reader->SetImageIO(itk::MetaImageIO::New());

@@ -32,6 +32,9 @@ std::vector<LandmarkPair> readLandmarks(const std::filesystem::path& path)
       p.index = static_cast<int>(t.integer(r, t.column("index")));
     if (bary) {
       p.triangle = static_cast<int>(t.integer(r, t.column("triangle")));
+      if (p.triangle < -1)
+        throw Error(path.string() + ": row " + std::to_string(r + 1) + ", column 'triangle': " +
+                    std::to_string(p.triangle) + " is not a triangle id (-1: embed at the closest point)");
       p.u = t.number(r, t.column("bary_u"));
       p.v = t.number(r, t.column("bary_v"));
     }

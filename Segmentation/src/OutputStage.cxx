@@ -10,6 +10,20 @@ namespace fs = std::filesystem;
 
 namespace tagmesh {
 
+void refuseOutputOverInputs(const fs::path& output, const std::vector<fs::path>& inputs)
+{
+  std::error_code ec;
+  const fs::path out = fs::weakly_canonical(fs::absolute(output, ec), ec);
+  for (const fs::path& in : inputs) {
+    if (in.empty())
+      continue;
+    std::error_code e2;
+    if (fs::weakly_canonical(fs::absolute(in, e2), e2) == out)
+      throw Error("-o: " + output.string() + " is the input " + in.string() +
+                  "; TagMesh never writes over its inputs, choose another output");
+  }
+}
+
 OutputStage::OutputStage(const fs::path& outputDir) : outputDir_(outputDir)
 {
   std::error_code ec;

@@ -122,6 +122,9 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
   const int frames = study.frameCount();
   if (frames < 1)
     throw Error(study.source.string() + ": the study has no frames");
+  if (o.markers && frames < 2)
+    throw Error(study.source.string() + ": one image per slice; tracking markers needs a cine (at least 2 frames), "
+                                        "or segment the contours alone with --no-markers");
   out.endDiastolicFrame = study.endDiastolicFrame;
   out.endSystolicFrame = study.endSystolicFrame();
   const std::size_t S = study.slices.size();

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <map>
 #include <cstdio>
 #include <cstdlib>
 
@@ -249,6 +250,17 @@ SliceImage readDicomSeries(const fs::path& dir)
 std::vector<NamedSlice> readDicomFolder(const fs::path& dir)
 {
   std::vector<DicomFrame> frames = readDicomFrames(dir, true);
+  // One image size per series, whatever the positions (a foreign image in a series is an error,
+  // not a slice of its own).
+  std::map<std::string, const DicomFrame*> firstOfSeries;
+  for (const auto& f : frames) {
+    const DicomFrame* first = firstOfSeries.emplace(f.series, &f).first->second;
+    if (first->geometry.columns != f.geometry.columns || first->geometry.rows != f.geometry.rows)
+      throw Error(f.file.string() + ": image size " + std::to_string(f.geometry.columns) + "x" +
+                  std::to_string(f.geometry.rows) + " differs from the rest of its series (" +
+                  std::to_string(first->geometry.columns) + "x" + std::to_string(first->geometry.rows) + ", " +
+                  first->file.filename().string() + ")");
+  }
   // Group by series, then by slice position (a multi-slice cine series holds several).
   struct Group {
     std::string series, description;

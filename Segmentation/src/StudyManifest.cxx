@@ -60,6 +60,8 @@ StudyManifest readStudyManifest(const fs::path& pathIn)
   const std::string where = path.string();
   if (!j.is_object())
     throw Error(where + ": expected a JSON object");
+  if (j.contains("format") && j["format"] != "tagmesh-study")
+    throw Error(where + ": field \"format\" is " + j["format"].dump() + ", expected \"tagmesh-study\"");
   StudyManifest s;
   s.rrInterval = field<double>(j, "rr_interval_ms", where, 0.0, false);
   s.endDiastolicFrame = field<int>(j, "end_diastolic_frame", where, 0, false);

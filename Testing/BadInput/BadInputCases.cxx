@@ -262,7 +262,7 @@ std::vector<Case> makeCases()
       }));
   add("contours_directory", ct, "c.csv", [](auto d, auto) { fs::create_directories(d / "c.csv"); });
   add("contours_random_bytes", ct, "c.csv", [](auto d, auto) { randomBytes(d / "c.csv"); });
-  add("contours_no_short_axis", ct, "short-axis", contours([](auto& r, int) { return r[0].rfind("LA", 0) == 0; }));
+  add("contours_no_short_axis", ct, "LA01", contours([](auto& r, int) { return r[0].rfind("LA", 0) == 0; }));
 
   // ---- landmark tables (deform --landmarks) ----
   const std::string dl = "deform --model {fx}/model.vtp --landmarks {case}/l.csv -o {out}";
@@ -487,15 +487,15 @@ std::vector<Case> makeCases()
   add("unknown_option", "segment {fx}/study -o {out} --colour blue", "--colour");
 
   // ---- an output that would overwrite an input ----
-  add("output_is_the_study", "segment {case}/s -o {case}/s", "input", [](auto d, auto fx) {
+  add("output_is_the_study", "segment {case}/s -o {case}/s", "is the input", [](auto d, auto fx) {
     fs::copy(fx / "study", d / "s", fs::copy_options::recursive);
   });
-  add("output_is_the_contours", "build-model --contours {case}/c.csv -o {case}/c.csv", "input",
+  add("output_is_the_contours", "build-model --contours {case}/c.csv -o {case}/c.csv", "is the input",
       [](auto d, auto fx) { fs::copy(fx / "study/truth/contours.csv", d / "c.csv"); });
   add("output_is_the_mesh", sc.substr(0, 0) + "sculpt --mesh {case}/m.vtp --camera-position 0 -250 -47 --focal-point 0 0 -47 "
-      "--view-up 0 0 1" + square + " --move 0 0 1 -o {case}/m.vtp", "input",
+      "--view-up 0 0 1" + square + " --move 0 0 1 -o {case}/m.vtp", "is the input",
       [](auto d, auto fx) { fs::copy(fx / "model.vtp", d / "m.vtp"); });
-  add("output_is_the_contour_file", "landmarks --contours {case}/c.csv --model {fx}/model.vtp -o {case}/c.csv", "input",
+  add("output_is_the_contour_file", "landmarks --contours {case}/c.csv --model {fx}/model.vtp -o {case}/c.csv", "is the input",
       [](auto d, auto fx) { fs::copy(fx / "seg/contours.csv", d / "c.csv"); });
   return c;
 }

@@ -31,6 +31,10 @@ private:
   bool committed_ = false;
 };
 
+/// Inputs are never written over: throws Error when `output` (a file or a folder) is one of
+/// `inputs` (empty paths are skipped), before any work is done.
+void refuseOutputOverInputs(const std::filesystem::path& output, const std::vector<std::filesystem::path>& inputs);
+
 /// Writes `text` to `path` through a temporary sibling and a rename.
 void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
 
