@@ -106,7 +106,7 @@ void writeHtmlReport(const ReportContent& c, const std::filesystem::path& html)
       h << row("markers in the FEM mesh", std::to_string(f["markers"]["inside_tets"].get<long>()) + " of " +
                                               std::to_string(f["markers"]["ids"].get<long>()) + " ids inside");
   }
-  h << "</table>\n<h2>Stage times</h2>\n<table>\n<tr><th>stage</th><th>seconds</th></tr>\n";
+  h << "</table>\n<h2>Stage times</h2>\n<table id=\"stage-times\">\n<tr><th>stage</th><th>seconds</th></tr>\n";
   for (const auto& [stage, t] : s["seconds"].items())
     h << "<tr><td>" << escape(stage) << "</td><td>" << number(t, 3) << "</td></tr>\n";
   h << "</table>\n<h2>Fitted surface</h2>\n";

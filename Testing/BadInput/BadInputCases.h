@@ -6,6 +6,7 @@
 // folder (it holds a file beforehand and must hold exactly that afterwards).
 #include <filesystem>
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,9 @@ struct Case {
 };
 
 const std::vector<Case>& cases();
+
+/// gtest prints a case by its name (not its bytes) in test names and failures.
+inline void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 /// Builds the fixture once per machine (guarded by a lock: ctest runs cases in parallel).
 std::filesystem::path fixture();

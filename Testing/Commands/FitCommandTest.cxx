@@ -18,6 +18,14 @@ namespace {
 
 const fs::path kData = fs::path(TAGMESH_SOURCE_DIR) / "ExampleData";
 
+std::string readText(const fs::path& p)
+{
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 nlohmann::json readJson(const fs::path& p)
 {
   std::ifstream in(p);
@@ -156,4 +164,43 @@ TEST(FitCommand, ContoursFromAnotherToolWithAMapping)
   EXPECT_EQ(bad.exitCode, 2);
   EXPECT_NE(bad.err.find("missing column 'x'"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(dir / "out2"));
+}
+
+// Determinism: two runs of `fit` on the same study write the same bytes, file for file, except
+// the wall-clock stage times (summary.json "seconds", report.html's stage-times table).
+TEST(FitCommand, TwiceGivesByteIdenticalOutputs)
+{
+  const fs::path a = test::tempDir("fit-twice-a"), b = test::tempDir("fit-twice-b");
+  for (const fs::path& out : {a, b}) {
+    const auto r = test::runTagmesh("fit " + (test::exampleData() / "study").string() + " -o " + out.string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+  }
+  auto withoutTimes = [](const fs::path& f, std::string s) {
+    if (f.filename() == "summary.json") {
+      auto j = nlohmann::json::parse(s);
+      j.erase("seconds");
+      return j.dump();
+    }
+    if (f.filename() == "report.html") {
+      const auto from = s.find("<table id=\"stage-times\">");
+      const auto to = s.find("</table>", from);
+      if (from != std::string::npos && to != std::string::npos)
+        s.erase(from, to - from);
+    }
+    return s;
+  };
+  int files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(a)) {
+    if (!e.is_regular_file())
+      continue;
+    const fs::path rel = fs::relative(e.path(), a);
+    ASSERT_TRUE(fs::exists(b / rel)) << rel;
+    EXPECT_EQ(withoutTimes(rel, readText(e.path())), withoutTimes(rel, readText(b / rel))) << rel << " differs";
+    ++files;
+  }
+  std::size_t inB = 0;
+  for (const auto& e : fs::recursive_directory_iterator(b))
+    inB += e.is_regular_file();
+  EXPECT_EQ(inB, static_cast<std::size_t>(files));
+  EXPECT_GT(files, 20);
 }
