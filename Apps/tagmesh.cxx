@@ -5,6 +5,7 @@
 #include "tagmesh/deformation/VtkMessageCapture.h"
 #include "tagmesh/segmentation/Error.h"
 #include "tagmesh/segmentation/LibraryMessages.h"
+#include "tagmesh/segmentation/OutputStage.h"
 #include "tagmesh/segmentation/Version.h"
 
 #include <cstring>
@@ -44,6 +45,7 @@ int main(int argc, char** argv)
   bool verbose = false;
   for (int i = 1; i < argc; ++i)
     verbose = verbose || !std::strcmp(argv[i], "-v") || !std::strcmp(argv[i], "--verbose");
+  tagmesh::installInterruptCleanup();
   tagmesh::setLibraryMessages(verbose);
   tagmesh::setVtkMessages(verbose);
   // CLI11 takes an unknown first word for a missing subcommand: name it.

@@ -2,6 +2,8 @@
 
 #include "tagmesh/segmentation/Error.h"
 
+#include "InterruptCleanup.h"
+
 #include <fstream>
 #include <system_error>
 #include <unistd.h>
@@ -9,6 +11,8 @@
 namespace fs = std::filesystem;
 
 namespace tagmesh {
+
+void installInterruptCleanup() { detail::installInterruptHandlers(); }
 
 void refuseOutputOverInputs(const fs::path& output, const std::vector<fs::path>& inputs)
 {
@@ -34,8 +38,10 @@ OutputStage::OutputStage(const fs::path& outputDir) : outputDir_(outputDir)
     if (!fs::create_directories(outputDir_, ec) || ec)
       throw Error("cannot create output folder " + outputDir_.string() + ": " + ec.message());
     createdOutputDir_ = true;
+    createdSlot_ = detail::rememberPending(fs::absolute(outputDir_, ec).c_str(), detail::PendingKind::EmptyFolder);
   }
   stageDir_ = outputDir_ / (".tagmesh-stage-" + std::to_string(::getpid()));
+  stageSlot_ = detail::rememberPending(fs::absolute(stageDir_, ec).c_str(), detail::PendingKind::Tree);
   fs::remove_all(stageDir_, ec);
   if (!fs::create_directory(stageDir_, ec) || ec) {
     if (createdOutputDir_)
@@ -50,6 +56,8 @@ OutputStage::~OutputStage()
   fs::remove_all(stageDir_, ec);
   if (!committed_ && createdOutputDir_)
     fs::remove(outputDir_, ec); // only succeeds when still empty
+  detail::forgetPending(stageSlot_);
+  detail::forgetPending(createdSlot_);
 }
 
 fs::path OutputStage::path(const fs::path& relative)
@@ -73,6 +81,8 @@ void OutputStage::commit()
       throw Error("cannot move " + entry.path().string() + " to " + target.string() + ": " + ec.message());
   }
   committed_ = true;
+  detail::forgetPending(createdSlot_); // the folder now holds the results
+  createdSlot_ = -1;
 }
 
 void writeThroughTemporary(const fs::path& path, const std::function<bool(const fs::path&)>& write)
@@ -80,6 +90,11 @@ void writeThroughTemporary(const fs::path& path, const std::function<bool(const 
   const fs::path tmp = path.parent_path() / (".tmp-" + std::to_string(::getpid()) + "-" + path.filename().string());
   std::error_code ec;
   bool ok = false;
+  const int slot = detail::rememberPending(fs::absolute(tmp, ec).c_str(), detail::PendingKind::File);
+  struct Forget {
+    int s;
+    ~Forget() { detail::forgetPending(s); }
+  } forget{slot};
   try {
     ok = write(tmp);
   } catch (...) {

@@ -29,7 +29,13 @@ private:
   std::filesystem::path stageDir_;
   bool createdOutputDir_ = false;
   bool committed_ = false;
+  int stageSlot_ = -1, createdSlot_ = -1; ///< registered for removal on SIGINT/SIGTERM/SIGHUP
 };
+
+/// SIGINT, SIGTERM and SIGHUP remove what the run has staged or half written (staging
+/// folders, temporary files, output folders it created and left empty) before the process
+/// dies of the signal. The command installs this once at start.
+void installInterruptCleanup();
 
 /// Inputs are never written over: throws Error when `output` (a file or a folder) is one of
 /// `inputs` (empty paths are skipped), before any work is done.
