@@ -13,6 +13,23 @@ endif()
 option(BUILD_SHARED_LIBS "Build the TagMesh modules as shared libraries" ON)
 option(TAGMESH_BUILD_TESTING "Build TagMesh tests" ON)
 
+# Checking builds, each in its own build folder (scripts/test-sanitizers.sh):
+# TAGMESH_SANITIZE=address,undefined instruments every target; TAGMESH_BUILD_FUZZERS (clang)
+# adds libFuzzer coverage to every target and builds Testing/Fuzz (ctest label `fuzz`).
+set(TAGMESH_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
+set(TAGMESH_TEST_TIMEOUT 300 CACHE STRING "Seconds a test may run (raise it for sanitizer builds)")
+option(TAGMESH_BUILD_FUZZERS "Build the libFuzzer targets of Testing/Fuzz (clang only)" OFF)
+if(TAGMESH_SANITIZE)
+  add_compile_options(-fsanitize=${TAGMESH_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${TAGMESH_SANITIZE})
+endif()
+if(TAGMESH_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TAGMESH_BUILD_FUZZERS needs clang (libFuzzer): configure with CXX=clang++ CC=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 include(GNUInstallDirs)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
@@ -41,6 +58,14 @@ endif()
 foreach(module IN LISTS TAGMESH_MODULES)
   tagmesh_module(${module})
 endforeach()
+
+# Debian's ITK 5.2 recognises GCC only (itk_compiler_detection.h); under clang (the fuzzing
+# build) the translation units that include ITK headers present themselves as GCC 9.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(TAGMESH_ITK_UNDER_CLANG -U__clang__ -fgnuc-version=9.0 -Wno-builtin-macro-redefined)
+  set_source_files_properties(Segmentation/src/ItkImageFiles.cxx Segmentation/test/ItkFiltersTest.cxx
+    PROPERTIES COMPILE_OPTIONS "${TAGMESH_ITK_UNDER_CLANG}")
+endif()
 
 add_subdirectory(Testing/Phantom)
 add_subdirectory(Apps)

@@ -127,8 +127,8 @@ function(tagmesh_add_gtest name)
   target_compile_definitions(${name} PRIVATE
     TAGMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     TAGMESH_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "TAGMESH_TEST_TMP=${PROJECT_BINARY_DIR}/Testing/tmp")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120
+    PROPERTIES ENVIRONMENT "TAGMESH_TEST_TMP=${PROJECT_BINARY_DIR}/Testing/tmp" TIMEOUT ${TAGMESH_TEST_TIMEOUT})
 endfunction()
 
 function(tagmesh_install_package)

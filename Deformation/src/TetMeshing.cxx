@@ -50,8 +50,10 @@ TetMesh tetrahedralize(const TriangleMesh& surface, const TetMeshOptions& o)
                           p::facet_distance = o.facetDistance, p::cell_radius_edge_ratio = o.radiusEdgeRatio,
                           p::cell_size = o.cellSize);
   // Perturbation and exudation against slivers, aiming at dihedral angles of 12 degrees and more.
-  const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, p::perturb(p::time_limit = 10, p::sliver_bound = 12),
-                                            p::exude(p::time_limit = 10, p::sliver_bound = 12));
+  // No time limit (0): a limit would stop them at a point that depends on the machine's speed
+  // and load, and the same input would give another mesh.
+  const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, p::perturb(p::time_limit = 0, p::sliver_bound = 12),
+                                            p::exude(p::time_limit = 0, p::sliver_bound = 12));
 
   TetMesh out;
   std::map<Tr::Vertex_handle, int> index;

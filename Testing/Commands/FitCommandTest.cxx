@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -195,7 +196,12 @@ TEST(FitCommand, TwiceGivesByteIdenticalOutputs)
       continue;
     const fs::path rel = fs::relative(e.path(), a);
     ASSERT_TRUE(fs::exists(b / rel)) << rel;
-    EXPECT_EQ(withoutTimes(rel, readText(e.path())), withoutTimes(rel, readText(b / rel))) << rel << " differs";
+    const std::string x = withoutTimes(rel, readText(e.path())), y = withoutTimes(rel, readText(b / rel));
+    if (x != y) {
+      const auto at = std::mismatch(x.begin(), x.end(), y.begin(), y.end()).first - x.begin();
+      ADD_FAILURE() << rel << " differs from byte " << at << ": '" << x.substr(at, 60) << "' vs '" << y.substr(at, 60)
+                    << "'";
+    }
     ++files;
   }
   std::size_t inB = 0;

@@ -10,8 +10,11 @@ endif()
 if(NOT EXISTS ${prefix}/lib/cmake/TagMesh/TagMeshConfig.cmake)
   message(FATAL_ERROR "installed tree has no lib/cmake/TagMesh/TagMeshConfig.cmake")
 endif()
+# The same compilers (and sanitizers) as the TagMesh build being tested.
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${DOWNSTREAM_SOURCE_DIR} -B ${WORK_DIR}/build
-  -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release RESULT_VARIABLE rc)
+  -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=${DOWNSTREAM_C_COMPILER}
+  -DCMAKE_CXX_COMPILER=${DOWNSTREAM_CXX_COMPILER} "-DCMAKE_CXX_FLAGS=${DOWNSTREAM_FLAGS}"
+  "-DCMAKE_EXE_LINKER_FLAGS=${DOWNSTREAM_FLAGS}" RESULT_VARIABLE rc)
 if(rc)
   message(FATAL_ERROR "configuring the downstream project failed (${rc})")
 endif()

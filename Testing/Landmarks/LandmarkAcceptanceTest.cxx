@@ -120,7 +120,8 @@ TEST(LandmarkAcceptance, ImageLandmarksLieOnTheTrueSurfaceEvenlyAndCorrespond)
       for (std::size_t k = 0; k < pts.size(); ++k)
         d.push_back((pts[(k + 1) % pts.size()]->image - pts[k]->image).norm());
     } else {
-      const auto& s = *std::find_if(truth.begin(), truth.end(), [&](const auto& t) { return t.slice == pts[0]->slice; });
+      const std::string slice = pts[0]->slice; // (a structured binding cannot be captured in C++17)
+      const auto& s = *std::find_if(truth.begin(), truth.end(), [&](const auto& t) { return t.slice == slice; });
       const Eigen::MatrixX3d& P = name.find("endo") != std::string::npos ? s.endo : s.epi;
       for (std::size_t k = 1; k < pts.size(); ++k)
         d.push_back(std::abs(arcCoordinate(P, pts[k]->image) - arcCoordinate(P, pts[k - 1]->image)));

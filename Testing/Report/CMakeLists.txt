@@ -10,7 +10,7 @@ find_program(TAGMESH_CHROMIUM NAMES chromium chromium-browser)
 add_test(NAME Report.LoadsInHeadlessChromium
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check-report.sh $<TARGET_FILE:tagmesh> ${example} ${work}/chromium
     "${TAGMESH_CHROMIUM}")
-set_tests_properties(Report.LoadsInHeadlessChromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+set_tests_properties(Report.LoadsInHeadlessChromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS display)
 
 find_program(ITK_TEST_DRIVER itkTestDriver REQUIRED)
 # Tolerances: intensity 10 of 255 (anti-aliasing and driver rounding), a neighbour radius of
@@ -30,4 +30,4 @@ add_test(NAME Regression.SliceOverlays
     --compare ${work}/overlays/seg/slices/LA01_f00.png ${baseline}/seg_LA01_f00.png
     ${overlayTolerances}
     $<TARGET_FILE:tagmesh> -q segment ${example}/study --no-markers -o ${work}/overlays/seg)
-set_tests_properties(Regression.FittedSurfaceViews Regression.SliceOverlays PROPERTIES TIMEOUT 300)
+set_tests_properties(Regression.FittedSurfaceViews Regression.SliceOverlays PROPERTIES TIMEOUT 300 LABELS display)

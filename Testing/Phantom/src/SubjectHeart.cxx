@@ -33,7 +33,10 @@ SubjectHeart SubjectHeart::make(std::uint64_t seed, double variation, double rrI
   // Long axis: the apex points anterior, left and inferior (LPS), perturbed by up to ~10 deg.
   Eigen::Vector3d apexDir(0.6, -0.45, -0.65);
   apexDir.normalize();
-  Eigen::Vector3d tilt(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+  // Draws in sequence (the order of function arguments is the compiler's choice): z, y, x, the
+  // order GCC used when ExampleData was made.
+  const double tz = rng.uniform(-1, 1), ty = rng.uniform(-1, 1), tx = rng.uniform(-1, 1);
+  Eigen::Vector3d tilt(tx, ty, tz);
   tilt -= tilt.dot(apexDir) * apexDir;
   if (tilt.norm() > 1e-9)
     apexDir = rotationAbout(tilt, rng.uniform(0, 10) * kDeg) * apexDir;
@@ -47,7 +50,8 @@ SubjectHeart SubjectHeart::make(std::uint64_t seed, double variation, double rrI
   h.rotation.col(0) = ex;
   h.rotation.col(1) = ez.cross(ex);
   h.rotation.col(2) = ez;
-  h.translation = Eigen::Vector3d(15, -5, 25) + Eigen::Vector3d(rng.uniform(-8, 8), rng.uniform(-8, 8), rng.uniform(-8, 8));
+  const double dz = rng.uniform(-8, 8), dy = rng.uniform(-8, 8), dx = rng.uniform(-8, 8);
+  h.translation = Eigen::Vector3d(15, -5, 25) + Eigen::Vector3d(dx, dy, dz);
   return h;
 }
 
