@@ -80,13 +80,25 @@ struct Cursor {
     pos = e == std::string::npos ? buf.size() : e + 1;
     return true;
   }
-  void values(long long n, std::size_t size, const std::string& what)
+  // n values of `size` bytes (binary, big-endian) or n numbers (ASCII, each checked); integer
+  // values are returned in `ints` when it is given.
+  void values(long long n, std::size_t size, const std::string& what, std::vector<long long>* ints = nullptr)
   {
+    const std::string cut = path.string() + ": truncated legacy VTK file (the " + what + " section is cut off)";
     if (binary) {
       if (size == 0)
         throw Error(path.string() + ": unknown data type in the " + what + " section");
       if (pos + static_cast<std::size_t>(n) * size > buf.size())
-        throw Error(path.string() + ": truncated legacy VTK file (the " + what + " section is cut off)");
+        throw Error(cut);
+      if (ints)
+        for (long long k = 0; k < n; ++k) {
+          long long v = 0;
+          for (std::size_t b = 0; b < size; ++b)
+            v = (v << 8) | static_cast<unsigned char>(buf[pos + k * size + b]);
+          if (size == 4)
+            v = static_cast<std::int32_t>(static_cast<std::uint32_t>(v));
+          ints->push_back(v);
+        }
       pos += static_cast<std::size_t>(n) * size;
       return;
     }
@@ -94,19 +106,70 @@ struct Cursor {
       while (pos < buf.size() && std::isspace(static_cast<unsigned char>(buf[pos])))
         ++pos;
       if (pos >= buf.size())
-        throw Error(path.string() + ": truncated legacy VTK file (the " + what + " section is cut off)");
+        throw Error(cut);
+      const std::size_t start = pos;
       while (pos < buf.size() && !std::isspace(static_cast<unsigned char>(buf[pos])))
         ++pos;
+      const std::string t = buf.substr(start, pos - start);
+      char* end = nullptr;
+      if (ints) {
+        const long long v = std::strtoll(t.c_str(), &end, 10);
+        if (*end)
+          throw Error(path.string() + ": " + what + ": '" + t.substr(0, 20) + "' is not an integer");
+        ints->push_back(v);
+      } else {
+        std::strtod(t.c_str(), &end);
+        if (end == t.c_str() || *end)
+          throw Error(path.string() + ": " + what + ": '" + t.substr(0, 20) + "' is not a number");
+      }
     }
   }
 };
+
+// A legacy cell list: `cells` cells in the 4.2 layout (n, then n ids) or 5.1 (offsets and
+// connectivity), every id a point.
+void checkCells(const fs::path& path, const std::string& kw, long long cells, const std::vector<long long>& offsets,
+                const std::vector<long long>& conn, long long points)
+{
+  auto bad = [&](const std::string& why) { throw Error(path.string() + ": " + kw + ": " + why); };
+  if (offsets.empty()) { // 4.2: conn holds n, ids, n, ids, ...
+    std::size_t at = 0;
+    for (long long c = 0; c < cells; ++c) {
+      if (at >= conn.size())
+        bad("fewer cells than declared");
+      const long long n = conn[at++];
+      if (n < 1 || at + static_cast<std::size_t>(n) > conn.size())
+        bad("cell " + std::to_string(c) + " has a bad vertex count");
+      for (long long k = 0; k < n; ++k, ++at)
+        if (conn[at] < 0 || conn[at] >= points)
+          bad("cell " + std::to_string(c) + " refers to point " + std::to_string(conn[at]) + " of " +
+              std::to_string(points));
+    }
+    if (at != conn.size())
+      bad("the size does not match the cells");
+    return;
+  }
+  if (offsets.front() != 0 || offsets.back() != static_cast<long long>(conn.size()))
+    bad("offsets do not span the connectivity");
+  for (std::size_t k = 1; k < offsets.size(); ++k)
+    if (offsets[k] < offsets[k - 1])
+      bad("offsets decrease");
+  for (long long id : conn)
+    if (id < 0 || id >= points)
+      bad("a cell refers to point " + std::to_string(id) + " of " + std::to_string(points));
+}
 
 } // namespace
 
 void checkStlComplete(const fs::path& path)
 {
   const std::string s = readAll(path);
-  if (s.rfind("solid", 0) == 0 && (s.find("facet") != std::string::npos || s.find("endsolid") != std::string::npos)) {
+  // VTK reads a file with any non-ASCII byte as binary, whatever its first word.
+  const bool ascii = std::all_of(s.begin(), s.end(), [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return u < 128 && (u >= 32 || u == '\n' || u == '\r' || u == '\t');
+  });
+  if (ascii && s.rfind("solid", 0) == 0) {
     if (s.find("endsolid") == std::string::npos)
       throw Error(path.string() + ": truncated STL text file (no 'endsolid')");
     return;
@@ -143,34 +206,46 @@ void checkLegacyVtkComplete(const fs::path& path)
     throw Error(path.string() + ": legacy VTK file is neither ASCII nor BINARY");
   Cursor c{buf, path, mode == "BINARY", p};
   std::string line;
+  long long points = -1;
   while (c.line(line)) {
     const auto w = words(line);
     if (w.empty())
       continue;
     const std::string kw = upper(w[0]);
-    if (kw == "DATASET")
+    if (kw == "DATASET") {
+      if (w.size() < 2 || upper(w[1]) != "POLYDATA")
+        throw Error(path.string() + ": legacy VTK dataset is not POLYDATA");
       continue;
+    }
     if (kw == "POINTS") {
       if (w.size() < 3)
         throw Error(path.string() + ": malformed POINTS line");
-      c.values(3 * count(w[1], path, "point"), typeSize(w[2]), "POINTS");
+      points = count(w[1], path, "point");
+      c.values(3 * points, typeSize(w[2]), "POINTS");
     } else if (kw == "VERTICES" || kw == "LINES" || kw == "POLYGONS" || kw == "TRIANGLE_STRIPS") {
-      if (w.size() < 3)
-        throw Error(path.string() + ": malformed " + kw + " line");
+      if (w.size() < 3 || points < 0)
+        throw Error(path.string() + ": malformed " + kw + " line (or cells before POINTS)");
       const long long a = count(w[1], path, kw), b = count(w[2], path, kw);
       const std::size_t save = c.pos;
       std::string next;
+      std::vector<long long> offsets, conn;
       if (c.line(next) && upper(words(next).empty() ? "" : words(next)[0]) == "OFFSETS") { // VTK 5.1 layout
-        c.values(a, typeSize(words(next).size() > 1 ? words(next)[1] : ""), kw + " offsets");
+        if (a < 1)
+          throw Error(path.string() + ": " + kw + ": no offsets");
+        c.values(a, typeSize(words(next).size() > 1 ? words(next)[1] : ""), kw + " offsets", &offsets);
         if (!c.line(next) || upper(words(next).empty() ? "" : words(next)[0]) != "CONNECTIVITY")
           throw Error(path.string() + ": truncated legacy VTK file (" + kw + " connectivity missing)");
-        c.values(b, typeSize(words(next).size() > 1 ? words(next)[1] : ""), kw + " connectivity");
+        c.values(b, typeSize(words(next).size() > 1 ? words(next)[1] : ""), kw + " connectivity", &conn);
+        checkCells(path, kw, a - 1, offsets, conn, points);
       } else {
         c.pos = save;
-        c.values(b, 4, kw);
+        c.values(b, 4, kw, &conn);
+        checkCells(path, kw, a, offsets, conn, points);
       }
+    } else if (kw == "POINT_DATA" || kw == "CELL_DATA" || kw == "FIELD" || kw == "METADATA") {
+      return; // attributes: VTK's own messages cover those
     } else {
-      return; // point or cell data follow: VTK's own messages cover those
+      throw Error(path.string() + ": unexpected legacy VTK keyword '" + w[0].substr(0, 20) + "'");
     }
   }
 }

@@ -12,3 +12,24 @@ void checkLegacyVtkComplete(const std::filesystem::path& path);
 void checkPlyComplete(const std::filesystem::path& path);
 
 } // namespace tagmesh::detail
+
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+namespace tagmesh::detail {
+
+/// Wavefront OBJ read by TagMesh itself (VTK 9.1's reader crashes on malformed face lines):
+/// `v` and `f` statements (v, v/vt, v//vn, v/vt/vn; negative indices count back), the usual
+/// others ignored; anything else an Error naming the line.
+vtkSmartPointer<vtkPolyData> readObj(const std::filesystem::path& path);
+
+} // namespace tagmesh::detail
+
+namespace tagmesh::detail {
+
+/// PLY (ASCII, binary little- or big-endian) read by TagMesh itself (VTK 9.1's reader crashes
+/// on malformed files): the vertex element's x, y, z and the face element's index lists;
+/// other elements and properties are read past. Errors name the file and what is wrong.
+vtkSmartPointer<vtkPolyData> readPly(const std::filesystem::path& path);
+
+} // namespace tagmesh::detail

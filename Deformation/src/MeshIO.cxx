@@ -7,9 +7,7 @@
 #include "tagmesh/deformation/VtkMessageCapture.h"
 
 #include <vtkCellArray.h>
-#include <vtkOBJReader.h>
 #include <vtkOBJWriter.h>
-#include <vtkPLYReader.h>
 #include <vtkPLYWriter.h>
 #include <vtkPoints.h>
 #include <vtkPolyDataReader.h>
@@ -78,18 +76,9 @@ vtkSmartPointer<vtkPolyData> readPolyData(const fs::path& path)
     r->Update();
     out = r->GetOutput();
   } else if (ext == ".obj") {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(path.c_str());
-    r->Update();
-    out = r->GetOutput();
+    out = detail::readObj(path);
   } else if (ext == ".ply") {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    if (!r->CanReadFile(path.c_str()))
-      throw Error(path.string() + ": not a PLY file");
-    detail::checkPlyComplete(path);
-    r->SetFileName(path.c_str());
-    r->Update();
-    out = r->GetOutput();
+    out = detail::readPly(path);
   } else {
     throw Error(path.string() + ": unknown mesh extension '" + ext + "' (expected " + kFormats + ")");
   }
