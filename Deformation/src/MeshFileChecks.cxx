@@ -114,7 +114,7 @@ struct Cursor {
       char* end = nullptr;
       if (ints) {
         const long long v = std::strtoll(t.c_str(), &end, 10);
-        if (*end)
+        if (end == t.c_str() || *end)
           throw Error(path.string() + ": " + what + ": '" + t.substr(0, 20) + "' is not an integer");
         ints->push_back(v);
       } else {
@@ -204,6 +204,11 @@ void checkLegacyVtkComplete(const fs::path& path)
   const std::string mode = upper(words(l3).empty() ? "" : words(l3)[0]);
   if (mode != "ASCII" && mode != "BINARY")
     throw Error(path.string() + ": legacy VTK file is neither ASCII nor BINARY");
+  if (mode == "ASCII" && std::any_of(buf.begin(), buf.end(), [](char ch) {
+        const auto u = static_cast<unsigned char>(ch);
+        return u == 0 || u >= 128 || (u < 32 && u != '\n' && u != '\r' && u != '\t');
+      }))
+    throw Error(path.string() + ": an ASCII legacy VTK file holding binary bytes (corrupt)");
   Cursor c{buf, path, mode == "BINARY", p};
   std::string line;
   long long points = -1;

@@ -1,30 +1,40 @@
 # libFuzzer targets for every parser TagMesh owns (built with TAGMESH_BUILD_FUZZERS, clang,
 # together with TAGMESH_SANITIZE=address,undefined). Each runs as the ctest test Fuzz.<name>
-# (label `fuzz`) for TAGMESH_FUZZ_SECONDS from the seeds in seeds/<name>/; new inputs go to
-# the build folder's corpus, crashes to fuzz-artifacts/. Run: scripts/test-sanitizers.sh.
-set(TAGMESH_FUZZ_SECONDS 60 CACHE STRING "Seconds each fuzz target runs under ctest")
+# (label `fuzz`) from the seeds in seeds/<name>/ into a fresh corpus in the build folder, with
+# a fixed random seed and a fixed number of runs (about a minute each on 2 cores), so that a
+# run is repeatable: what CI finds, a developer finds again. Crashes go to fuzz-artifacts/.
+# Longer runs: build-asan/Testing/Fuzz/Fuzz<name> -max_total_time=600 <corpus> <seeds>.
+set(TAGMESH_FUZZ_RUNS_SCALE 1 CACHE STRING "Multiplier of each fuzz target's number of runs under ctest")
 find_package(EXPAT REQUIRED)
+# name:seeds:runs (runs measured for about 60 s: executions per second in docs/reliability.md)
 set(targets
-  StudyManifest:manifest
-  ContourTable:contours
-  LandmarkTable:landmarks
-  ContourMapping:mapping
-  MeshFrontDoor:mesh
-  FemRoundTrip:fem)
+  StudyManifest:manifest:600000
+  ContourTable:contours:250000
+  LandmarkTable:landmarks:450000
+  ContourMapping:mapping:800000
+  MeshFrontDoor:mesh:150000
+  FemRoundTrip:fem:35000)
 foreach(t IN LISTS targets)
   string(REPLACE ":" ";" parts ${t})
   list(GET parts 0 name)
   list(GET parts 1 seeds)
+  list(GET parts 2 runs)
+  math(EXPR runs "${runs} * ${TAGMESH_FUZZ_RUNS_SCALE}")
   add_executable(Fuzz${name} Fuzz${name}.cxx)
   target_compile_options(Fuzz${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(Fuzz${name} PRIVATE -fsanitize=fuzzer)
   target_include_directories(Fuzz${name} PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Support)
   target_link_libraries(Fuzz${name} PRIVATE TagMesh::Deformation TagMesh::Landmarks TagMesh::Segmentation EXPAT::EXPAT)
   set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/${seeds})
-  set(artifacts ${CMAKE_CURRENT_BINARY_DIR}/fuzz-artifacts/)
-  file(MAKE_DIRECTORY ${corpus} ${artifacts})
+  set(artifacts ${CMAKE_CURRENT_BINARY_DIR}/fuzz-artifacts)
   add_test(NAME Fuzz.${name}
-    COMMAND Fuzz${name} -max_total_time=${TAGMESH_FUZZ_SECONDS} -print_final_stats=1 -rss_limit_mb=4096
-      -timeout=20 -artifact_prefix=${artifacts}${name}- ${corpus} ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${seeds})
+    COMMAND sh -c "rm -rf '${corpus}' && mkdir -p '${corpus}' '${artifacts}' && exec \"$0\" \"$@\""
+      $<TARGET_FILE:Fuzz${name}> -seed=1 -runs=${runs} -max_total_time=240 -print_final_stats=1 -rss_limit_mb=4096
+      -timeout=20 -artifact_prefix=${artifacts}/${name}- ${corpus} ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${seeds})
   set_tests_properties(Fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 600)
+  if(name STREQUAL "MeshFrontDoor")
+    # VTK 9.1's XML reader leaks a few arrays on some malformed files (inside VTK; a one-shot
+    # command exits anyway): memory errors stay fatal, leaks are not counted for this target.
+    set_tests_properties(Fuzz.${name} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  endif()
 endforeach()
