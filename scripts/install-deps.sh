@@ -13,6 +13,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libexpat1-dev
   xvfb xauth time chromium
+  clang libclang-rt-14-dev llvm
 )
 
 missing=()
