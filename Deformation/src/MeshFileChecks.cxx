@@ -2,6 +2,9 @@
 
 #include "tagmesh/segmentation/Error.h"
 
+#include <vtkCellArray.h>
+#include <vtkPoints.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
@@ -255,110 +258,25 @@ void checkLegacyVtkComplete(const fs::path& path)
   }
 }
 
-void checkPlyComplete(const fs::path& path)
+vtkSmartPointer<vtkPolyData> polyDataOf(vtkPoints* points, const std::vector<std::vector<long long>>& faces,
+                                        const fs::path& path, const std::string& format, int firstIndex)
 {
-  const std::string buf = readAll(path);
-  if (buf.rfind("ply", 0) != 0)
-    throw Error(path.string() + ": not a PLY file (no 'ply' magic)");
-  const std::size_t end = buf.find("end_header");
-  if (end == std::string::npos)
-    throw Error(path.string() + ": truncated PLY file (no 'end_header')");
-  const std::size_t body = buf.find('\n', end);
-  if (body == std::string::npos)
-    throw Error(path.string() + ": truncated PLY file (header)");
-  std::istringstream header(buf.substr(0, end));
-  std::string line, format;
-  struct Element {
-    std::string name;
-    long long n = 0;
-    std::size_t bytes = 0;   // minimal bytes per element
-    int scalars = 0;         // scalar properties
-    int lists = 0;           // list properties
-  };
-  std::vector<Element> elements;
-  std::getline(header, line); // "ply"
-  std::vector<std::vector<std::string>> propertyNames;
-  while (std::getline(header, line)) {
-    const auto w = words(line);
-    if (w.empty() || w[0] == "comment" || w[0] == "obj_info")
-      continue;
-    if (w[0] == "format" && w.size() > 1)
-      format = w[1];
-    else if (w[0] == "element" && w.size() > 2) {
-      elements.push_back({w[1], count(w[2], path, "element " + w[1]), 0});
-      propertyNames.emplace_back();
-    } else if (w[0] != "property" || elements.empty()) {
-      // VTK's PLY reader crashes on header lines it does not expect.
-      throw Error(path.string() + ": malformed PLY header line '" + line.substr(0, 60) + "'");
-    } else {
-      propertyNames.back().push_back(w.back());
-      Element& e = elements.back();
-      if (w.size() > 4 && w[1] == "list") { // count, then (for faces, at least a triangle of) items
-        if (!typeSize(w[2]) || !typeSize(w[3]))
-          throw Error(path.string() + ": PLY property '" + line + "' has an unknown type");
-        e.bytes += typeSize(w[2]) + (e.name == "face" ? 3 * typeSize(w[3]) : 0);
-        ++e.lists;
-      } else if (w.size() > 2) {
-        if (!typeSize(w[1]))
-          throw Error(path.string() + ": PLY property '" + line + "' has an unknown type");
-        e.bytes += typeSize(w[1]);
-        ++e.scalars;
-      } else {
-        throw Error(path.string() + ": malformed PLY property line '" + line + "'");
-      }
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  std::vector<vtkIdType> ids;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    ids.clear();
+    for (long long i : faces[f]) {
+      if (i < 0 || i >= points->GetNumberOfPoints())
+        throw Error(path.string() + ": " + format + " face " + std::to_string(f + 1) + " refers to vertex " +
+                    std::to_string(i + firstIndex) + " of " + std::to_string(points->GetNumberOfPoints()));
+      ids.push_back(static_cast<vtkIdType>(i));
     }
+    polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
   }
-  // What VTK's reader dereferences without checking: a vertex element with x, y, z, and a
-  // face element with a vertex_indices (or vertex_index) list.
-  bool vertex = false, face = false;
-  for (std::size_t k = 0; k < elements.size(); ++k) {
-    const auto& names = propertyNames[k];
-    auto has = [&](const char* n) { return std::find(names.begin(), names.end(), n) != names.end(); };
-    if (elements[k].name == "vertex")
-      vertex = has("x") && has("y") && has("z");
-    if (elements[k].name == "face")
-      face = (has("vertex_indices") || has("vertex_index")) && elements[k].lists >= 1;
-  }
-  if (!vertex || !face)
-    throw Error(path.string() + ": PLY header needs a vertex element (x, y, z) and a face element (vertex_indices)");
-  const std::size_t have = buf.size() - (body + 1);
-  if (format == "ascii") {
-    // Every element line holds its scalars and, for each list, a count and that many items,
-    // all numbers (VTK's ASCII PLY parser reads past a short line).
-    std::istringstream rest(buf.substr(body + 1));
-    long long lineNo = 0;
-    for (const Element& e : elements)
-      for (long long k = 0; k < e.n; ++k) {
-        do {
-          if (!std::getline(rest, line))
-            throw Error(path.string() + ": truncated PLY file (element " + e.name + " " + std::to_string(k) + " of " +
-                        std::to_string(e.n) + " missing)");
-          ++lineNo;
-        } while (words(line).empty());
-        const auto w = words(line);
-        for (const std::string& x : w) {
-          char* end = nullptr;
-          std::strtod(x.c_str(), &end);
-          if (end == x.c_str() || *end)
-            throw Error(path.string() + ": PLY data line " + std::to_string(lineNo) + ": '" + x + "' is not a number");
-        }
-        std::size_t need = static_cast<std::size_t>(e.scalars) + static_cast<std::size_t>(e.lists);
-        if (e.lists == 1 && w.size() > static_cast<std::size_t>(e.scalars)) // the usual face: count then items
-          need += static_cast<std::size_t>(std::max(0.0, std::strtod(w[e.scalars].c_str(), nullptr)));
-        if (w.size() < need)
-          throw Error(path.string() + ": PLY data line " + std::to_string(lineNo) + " holds " + std::to_string(w.size()) +
-                      " numbers, " + std::to_string(need) + " expected");
-      }
-    return;
-  }
-  if (format != "binary_little_endian" && format != "binary_big_endian")
-    throw Error(path.string() + ": unknown PLY format '" + format + "'");
-  std::size_t need = 0;
-  for (const Element& e : elements)
-    need += static_cast<std::size_t>(e.n) * e.bytes;
-  if (have < need)
-    throw Error(path.string() + ": truncated PLY file (" + std::to_string(have) + " of at least " +
-                std::to_string(need) + " data bytes)");
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(points);
+  out->SetPolys(polys);
+  return out;
 }
 
 } // namespace tagmesh::detail

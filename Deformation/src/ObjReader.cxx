@@ -2,7 +2,6 @@
 
 #include "tagmesh/segmentation/Error.h"
 
-#include <vtkCellArray.h>
 #include <vtkPoints.h>
 
 #include <cstdlib>
@@ -63,21 +62,7 @@ vtkSmartPointer<vtkPolyData> readObj(const std::filesystem::path& path)
       fail("unknown statement '" + kw.substr(0, 20) + "'");
     }
   }
-  auto polys = vtkSmartPointer<vtkCellArray>::New();
-  for (std::size_t k = 0; k < faces.size(); ++k) {
-    std::vector<vtkIdType> ids;
-    for (long long i : faces[k]) {
-      if (i < 0 || i >= points->GetNumberOfPoints())
-        throw Error(path.string() + ": OBJ face " + std::to_string(k + 1) + " refers to vertex " + std::to_string(i + 1) +
-                    " of " + std::to_string(points->GetNumberOfPoints()));
-      ids.push_back(static_cast<vtkIdType>(i));
-    }
-    polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-  }
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->SetPoints(points);
-  out->SetPolys(polys);
-  return out;
+  return polyDataOf(points, faces, path, "OBJ", 1);
 }
 
 } // namespace tagmesh::detail

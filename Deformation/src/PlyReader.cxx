@@ -5,6 +5,7 @@
 #include <vtkCellArray.h>
 #include <vtkPoints.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -26,6 +27,10 @@ struct Element {
   std::string name;
   long long count = 0;
   std::vector<Property> properties;
+  bool has(const char* n) const
+  {
+    return std::any_of(properties.begin(), properties.end(), [&](const Property& p) { return p.name == n; });
+  }
 };
 
 int sizeOf(const std::string& t)
@@ -41,28 +46,50 @@ int sizeOf(const std::string& t)
   return 0;
 }
 
-// Reads values one at a time from the ASCII tokens or the binary bytes after the header.
+// Values one at a time: ASCII one element per line (a short line is an error, not a read into
+// the next one), binary from the bytes after the header.
 struct Source {
   const std::string& data;
   std::size_t pos;
   int format; // 0 ascii, 1 little-endian, 2 big-endian
   const std::filesystem::path& path;
+  std::vector<std::string> tokens; // ASCII: the current element's line
+  std::size_t token = 0;
+  long long lineNo = 0;
+
+  void startElement(const Element& e, long long k)
+  {
+    if (format != 0)
+      return;
+    tokens.clear();
+    token = 0;
+    while (tokens.empty()) {
+      if (pos >= data.size())
+        throw Error(path.string() + ": truncated PLY file (element " + e.name + " " + std::to_string(k) + " of " +
+                    std::to_string(e.count) + " missing)");
+      std::size_t end = data.find('\n', pos);
+      if (end == std::string::npos)
+        end = data.size();
+      std::istringstream s(data.substr(pos, end - pos));
+      for (std::string t; s >> t;)
+        tokens.push_back(t);
+      pos = end + 1;
+      ++lineNo;
+    }
+  }
 
   double next(const std::string& type)
   {
     if (format == 0) {
-      while (pos < data.size() && std::strchr(" \t\r\n", data[pos]))
-        ++pos;
-      const std::size_t start = pos;
-      while (pos < data.size() && !std::strchr(" \t\r\n", data[pos]))
-        ++pos;
-      if (start == pos)
-        throw Error(path.string() + ": truncated PLY file (data ends early)");
-      const std::string t = data.substr(start, pos - start);
+      if (token >= tokens.size())
+        throw Error(path.string() + ": PLY data line " + std::to_string(lineNo) + " holds " +
+                    std::to_string(tokens.size()) + " numbers, more expected");
+      const std::string& t = tokens[token++];
       char* end = nullptr;
       const double v = std::strtod(t.c_str(), &end);
       if (end == t.c_str() || *end)
-        throw Error(path.string() + ": PLY data '" + t.substr(0, 20) + "' is not a number");
+        throw Error(path.string() + ": PLY data line " + std::to_string(lineNo) + ": '" + t.substr(0, 20) +
+                    "' is not a number");
       return v;
     }
     const int n = sizeOf(type);
@@ -92,52 +119,80 @@ struct Source {
   }
 };
 
+long long elementCount(const std::string& word, const std::filesystem::path& path)
+{
+  char* end = nullptr;
+  const long long n = std::strtoll(word.c_str(), &end, 10);
+  if (word.empty() || *end || n < 0 || n > (1ll << 40))
+    throw Error(path.string() + ": PLY element count '" + word + "' is not a valid number");
+  return n;
+}
+
 } // namespace
 
 vtkSmartPointer<vtkPolyData> readPly(const std::filesystem::path& path)
 {
-  checkPlyComplete(path); // header, elements and sizes first
   std::ifstream in(path, std::ios::binary);
   const std::string data((std::istreambuf_iterator<char>(in)), {});
+  if (data.rfind("ply", 0) != 0)
+    throw Error(path.string() + ": not a PLY file (no 'ply' magic)");
   const std::size_t endHeader = data.find("end_header");
-  const std::size_t body = data.find('\n', endHeader) + 1;
+  if (endHeader == std::string::npos)
+    throw Error(path.string() + ": truncated PLY file (no 'end_header')");
+  const std::size_t body = data.find('\n', endHeader);
+  if (body == std::string::npos)
+    throw Error(path.string() + ": truncated PLY file (header)");
+  // The header, strictly: every line known, every type known.
   std::istringstream header(data.substr(0, endHeader));
   std::vector<Element> elements;
-  int format = 0;
-  for (std::string line; std::getline(header, line);) {
+  int format = -1;
+  std::string line;
+  std::getline(header, line); // "ply"
+  while (std::getline(header, line)) {
     std::istringstream s(line);
-    std::string kw;
-    s >> kw;
-    if (kw == "format") {
-      std::string f;
-      s >> f;
-      format = f == "ascii" ? 0 : f == "binary_little_endian" ? 1 : 2;
-    } else if (kw == "element") {
-      Element e;
-      s >> e.name >> e.count;
-      elements.push_back(e);
-    } else if (kw == "property" && !elements.empty()) {
-      Property p;
-      std::string t;
-      s >> t;
-      if (t == "list")
-        s >> p.countType >> p.type >> p.name;
-      else {
-        p.type = t;
-        s >> p.name;
-      }
-      elements.back().properties.push_back(p);
+    std::vector<std::string> w;
+    for (std::string t; s >> t;)
+      w.push_back(t);
+    if (w.empty() || w[0] == "comment" || w[0] == "obj_info")
+      continue;
+    if (w[0] == "format" && w.size() > 1) {
+      format = w[1] == "ascii" ? 0 : w[1] == "binary_little_endian" ? 1 : w[1] == "binary_big_endian" ? 2 : -1;
+      if (format < 0)
+        throw Error(path.string() + ": unknown PLY format '" + w[1] + "'");
+    } else if (w[0] == "element" && w.size() > 2) {
+      elements.push_back({w[1], elementCount(w[2], path), {}});
+    } else if (w[0] == "property" && !elements.empty() && w.size() > 4 && w[1] == "list") {
+      if (!sizeOf(w[2]) || !sizeOf(w[3]))
+        throw Error(path.string() + ": PLY property '" + line + "' has an unknown type");
+      elements.back().properties.push_back({w[4], w[3], w[2]});
+    } else if (w[0] == "property" && !elements.empty() && w.size() > 2 && w[1] != "list") {
+      if (!sizeOf(w[1]))
+        throw Error(path.string() + ": PLY property '" + line + "' has an unknown type");
+      elements.back().properties.push_back({w[2], w[1], ""});
+    } else {
+      throw Error(path.string() + ": malformed PLY header line '" + line.substr(0, 60) + "'");
     }
   }
-  Source src{data, body, format, path};
+  if (format < 0)
+    throw Error(path.string() + ": PLY header without a format line");
+  const bool vertex = std::any_of(elements.begin(), elements.end(), [](const Element& e) {
+    return e.name == "vertex" && e.has("x") && e.has("y") && e.has("z");
+  });
+  const bool face = std::any_of(elements.begin(), elements.end(), [](const Element& e) {
+    return e.name == "face" && (e.has("vertex_indices") || e.has("vertex_index"));
+  });
+  if (!vertex || !face)
+    throw Error(path.string() + ": PLY header needs a vertex element (x, y, z) and a face element (vertex_indices)");
+
+  Source src{data, body + 1, format, path};
   auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetDataTypeToDouble();
-  auto polys = vtkSmartPointer<vtkCellArray>::New();
-  std::vector<std::vector<vtkIdType>> faces;
+  points->SetDataTypeToDouble(); // coordinates as read, not rounded to float
+  std::vector<std::vector<long long>> faces;
   for (const Element& e : elements)
     for (long long k = 0; k < e.count; ++k) {
+      src.startElement(e, k);
       double xyz[3] = {0, 0, 0};
-      std::vector<vtkIdType> ids;
+      std::vector<long long> ids;
       for (const Property& p : e.properties) {
         if (p.countType.empty()) {
           const double v = src.next(p.type);
@@ -152,7 +207,7 @@ vtkSmartPointer<vtkPolyData> readPly(const std::filesystem::path& path)
         for (long long j = 0; j < static_cast<long long>(n); ++j) {
           const double id = src.next(p.type);
           if (e.name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index"))
-            ids.push_back(static_cast<vtkIdType>(id));
+            ids.push_back(static_cast<long long>(id));
         }
       }
       if (e.name == "vertex")
@@ -160,17 +215,7 @@ vtkSmartPointer<vtkPolyData> readPly(const std::filesystem::path& path)
       else if (e.name == "face")
         faces.push_back(std::move(ids));
     }
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    for (vtkIdType id : faces[f])
-      if (id < 0 || id >= points->GetNumberOfPoints())
-        throw Error(path.string() + ": PLY face " + std::to_string(f) + " refers to vertex " + std::to_string(id) +
-                    " of " + std::to_string(points->GetNumberOfPoints()));
-    polys->InsertNextCell(static_cast<vtkIdType>(faces[f].size()), faces[f].data());
-  }
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->SetPoints(points);
-  out->SetPolys(polys);
-  return out;
+  return polyDataOf(points, faces, path, "PLY", 0);
 }
 
 } // namespace tagmesh::detail
