@@ -4,6 +4,7 @@
 #include "tagmesh/segmentation/LibraryMessages.h"
 
 #include <gdcmReader.h>
+#include <gdcmStringFilter.h>
 #include <zlib.h>
 #include <gdcmTrace.h>
 #include <itkGDCMImageIO.h>
@@ -15,8 +16,12 @@
 #include <itkNiftiImageIO.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
+#include <sstream>
 
 namespace tagmesh::detail {
 namespace {
@@ -72,6 +77,41 @@ std::string trimDicom(std::string v)
   while (!v.empty() && (v.back() == ' ' || v.back() == '\0'))
     v.pop_back();
   return v;
+}
+
+bool showLibraryMessages = true; // as ITK itself; the tagmesh command hides them unless --verbose
+
+// VNL (inside ITK) writes its numerical complaints straight to std::cerr; while ITK reads or
+// writes, those go to a buffer that is dropped unless library messages are shown.
+class QuietCerr {
+public:
+  QuietCerr() : saved_(showLibraryMessages ? nullptr : std::cerr.rdbuf(sink_.rdbuf())) {}
+  ~QuietCerr()
+  {
+    if (saved_)
+      std::cerr.rdbuf(saved_);
+  }
+  QuietCerr(const QuietCerr&) = delete;
+  QuietCerr& operator=(const QuietCerr&) = delete;
+
+private:
+  std::ostringstream sink_;
+  std::streambuf* saved_;
+};
+
+// A slice needs its position, orientation and two positive finite pixel spacings.
+void checkDicomGeometryTags(const std::string& file, const std::string& position, const std::string& orientation,
+                            const std::string& spacing)
+{
+  if (position.empty() || orientation.empty())
+    throw Error(file + ": missing ImagePositionPatient or ImageOrientationPatient");
+  if (spacing.empty())
+    throw Error(file + ": missing PixelSpacing");
+  char* end = nullptr;
+  const double a = std::strtod(spacing.c_str(), &end);
+  const double b = *end == '\\' ? std::strtod(end + 1, nullptr) : std::nan("");
+  if (!(std::isfinite(a) && std::isfinite(b) && a > 0 && b > 0))
+    throw Error(file + ": PixelSpacing (0028,0030) '" + spacing + "' is not two positive numbers");
 }
 
 // NIfTI-1 (optionally gzipped) holds its 348-byte header and all its voxels. ITK's NIfTI
@@ -151,6 +191,7 @@ void writeDicomImage(const RawImage& image, const DicomTags& tags, const std::st
   writer->SetInput(img);
   writer->SetFileName(file);
   try {
+    QuietCerr quiet;
     writer->Update();
   } catch (const itk::ExceptionObject& e) {
     throw Error(file + ": cannot write DICOM (" + std::string(e.GetDescription()) + ")");
@@ -173,12 +214,21 @@ RawImage readDicomImage(const std::string& file, DicomTags& tags)
     pixelBytes = ds.GetDataElement(gdcm::Tag(0x7fe0, 0x0010)).GetByteValue()
                      ? static_cast<long long>(ds.GetDataElement(gdcm::Tag(0x7fe0, 0x0010)).GetByteValue()->GetLength())
                      : -1; // encapsulated (compressed) pixel data: no plain length to check
+    // Check the geometry tags before ITK sees them: GDCM replaces a zero spacing by 1, and a NaN
+    // spacing makes ITK's index-to-physical inversion print VNL's SVD complaints on stderr.
+    gdcm::StringFilter text;
+    text.SetFile(header.GetFile());
+    const auto value = [&](std::uint16_t g, std::uint16_t e) {
+      return ds.FindDataElement(gdcm::Tag(g, e)) ? trimDicom(text.ToString(gdcm::Tag(g, e))) : std::string();
+    };
+    checkDicomGeometryTags(file, value(0x0020, 0x0032), value(0x0020, 0x0037), value(0x0028, 0x0030));
   }
   auto io = itk::GDCMImageIO::New();
   auto reader = itk::ImageFileReader<itk::Image<std::uint16_t, 3>>::New();
   reader->SetImageIO(io);
   reader->SetFileName(file);
   try {
+    QuietCerr quiet;
     reader->Update();
   } catch (const itk::ExceptionObject& e) {
     throw Error(file + ": not a readable DICOM image (" + std::string(e.GetDescription()) + ")");
@@ -213,6 +263,7 @@ void writeVolumeImage(const RawImage& image, const std::string& file, bool meta)
   writer->SetFileName(file);
   writer->SetUseCompression(true);
   try {
+    QuietCerr quiet;
     writer->Update();
   } catch (const itk::ExceptionObject& e) {
     throw Error(file + ": cannot write image (" + std::string(e.GetDescription()) + ")");
@@ -230,6 +281,7 @@ RawImage readVolumeImage(const std::string& file, bool meta)
     reader->SetImageIO(itk::NiftiImageIO::New());
   reader->SetFileName(file);
   try {
+    QuietCerr quiet;
     reader->Update();
   } catch (const itk::ExceptionObject& e) {
     throw Error(file + ": not a readable " + (meta ? "MetaImage" : "NIfTI") + " image (" +
@@ -244,6 +296,7 @@ namespace tagmesh {
 
 void setLibraryMessages(bool show)
 {
+  detail::showLibraryMessages = show;
   itk::Object::SetGlobalWarningDisplay(show);
   gdcm::Trace::SetWarning(show);
   gdcm::Trace::SetError(show);

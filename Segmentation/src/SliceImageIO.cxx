@@ -92,19 +92,6 @@ DicomFrame readDicomFrame(const fs::path& file)
 {
   DicomTags tags;
   RawImage raw = detail::readDicomImage(file.string(), tags);
-  if (tag(tags, "0020|0037").empty() || tag(tags, "0020|0032").empty())
-    throw Error(file.string() + ": missing ImagePositionPatient or ImageOrientationPatient");
-  if (tag(tags, "0028|0030").empty())
-    throw Error(file.string() + ": missing PixelSpacing");
-  {
-    // GDCM replaces a zero or unreadable spacing by 1 with a warning: check the tag itself.
-    const std::string ps = tag(tags, "0028|0030");
-    char* end = nullptr;
-    const double a = std::strtod(ps.c_str(), &end);
-    const double b = *end == '\\' ? std::strtod(end + 1, nullptr) : std::nan("");
-    if (!(std::isfinite(a) && std::isfinite(b) && a > 0 && b > 0))
-      throw Error(file.string() + ": PixelSpacing (0028,0030) '" + ps + "' is not two positive numbers");
-  }
   if (raw.size[2] != 1)
     throw Error(file.string() + ": multi-frame DICOM is not supported, expected one image per file");
   DicomFrame f;

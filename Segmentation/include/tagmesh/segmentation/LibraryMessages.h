@@ -5,7 +5,7 @@
 
 namespace tagmesh {
 
-/// Shows (true) or hides (false) ITK's and GDCM's own messages.
+/// Shows (true, the default) or hides (false) ITK's, GDCM's and VNL's own messages.
 void setLibraryMessages(bool show);
 
 } // namespace tagmesh
