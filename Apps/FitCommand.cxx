@@ -54,7 +54,7 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
   struct Args {
     std::string study, contours, mapping, model, out, truth;
     int frame = -1;
-    bool keepModelMesh = false, noFem = false, json = false;
+    bool keepModelMesh = false, noBaseLimit = false, noFem = false, json = false;
     FitRequest request;
   };
   auto a = std::make_shared<Args>();
@@ -74,6 +74,8 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
       ->check(CLI::Range(2, 10000))
       ->capture_default_str();
   cmd->add_flag("--apex-landmark", a->request.landmarks.apex, "Add the apex landmarks of the LA slices");
+  cmd->add_flag("--no-base-limit", a->noBaseLimit,
+                "Let the fit extend beyond the base plane given by the LA contours' ends");
   cmd->add_option("--cell-size", a->request.tets.cellSize, "FEM mesh: largest tetrahedron circumradius, mm")
       ->check(CLI::Range(0.5, 50.0))
       ->capture_default_str();
@@ -99,6 +101,7 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
     if (a->frame >= 0)
       r.frame = a->frame;
     r.remeshModel = !a->keepModelMesh;
+    r.baseLimit = !a->noBaseLimit;
     r.fem = !a->noFem;
     ProgressBar bar(global.quiet);
     OutputStage stage(a->out);

@@ -28,6 +28,28 @@
 namespace tagmesh::app {
 namespace {
 
+/// The image landmarks at both ends of every long-axis contour: the base ends.
+Eigen::MatrixX3d longAxisBaseEnds(const LandmarkSet& lm)
+{
+  std::map<std::pair<std::string, std::string>, std::pair<int, int>> range; // (slice, label) -> first, last index
+  for (const LandmarkPair& p : lm.pairs)
+    if ((p.label == "LA/endo" || p.label == "LA/epi") && p.index >= 0) {
+      auto it = range.emplace(std::make_pair(p.slice, p.label), std::make_pair(p.index, p.index)).first;
+      it->second.first = std::min(it->second.first, p.index);
+      it->second.second = std::max(it->second.second, p.index);
+    }
+  std::vector<Eigen::Vector3d> ends;
+  for (const LandmarkPair& p : lm.pairs) {
+    const auto it = range.find({p.slice, p.label});
+    if (it != range.end() && (p.index == it->second.first || p.index == it->second.second))
+      ends.push_back(p.image);
+  }
+  Eigen::MatrixX3d E(static_cast<Eigen::Index>(ends.size()), 3);
+  for (std::size_t i = 0; i < ends.size(); ++i)
+    E.row(static_cast<Eigen::Index>(i)) = ends[i].transpose();
+  return E;
+}
+
 double since(std::chrono::steady_clock::time_point t0)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -200,7 +222,14 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
 
   // The 4-filter framework.
   report(0.75, "deformation");
-  const SurfaceFit fit = fitSurface(model, emb.model, emb.image, r.fit);
+  std::optional<Plane> base;
+  if (r.baseLimit) {
+    const Eigen::MatrixX3d ends = longAxisBaseEnds(lm);
+    if (ends.rows() >= 3)
+      base = basePlaneThrough(ends, lm.imageFrame.axis, emb.image);
+  }
+  const SurfaceFit fit = fitSurface(model, emb.model, emb.image, r.fit, base);
+  summary["base_limited_vertices"] = fit.baseLimitedVertices;
   seconds["lso_pass1"] = fit.secondsPass1;
   seconds["global"] = fit.secondsGlobal;
   seconds["lsd"] = fit.secondsLsd;

@@ -37,6 +37,9 @@ struct FitRequest {
     return o;
   }();
   SurfaceFitOptions fit;
+  /// Keep the fit below the image's base plane (the long-axis contours' ends; only with
+  /// long-axis contours, since without them the base is merely the most basal slice).
+  bool baseLimit = true;
   bool fem = true;                ///< tetrahedra, .vtu, .feb and the markers embedded in them
   TetMeshOptions tets;
 };

@@ -66,7 +66,8 @@ PreparedModel prepareSurfaceFit(const TriangleMesh& model, const SurfaceFitOptio
 }
 
 SurfaceFit fitSurface(const PreparedModel& pm, const std::vector<SurfacePoint>& modelLandmarks,
-                      const Eigen::MatrixX3d& imageLandmarks, const SurfaceFitOptions& o)
+                      const Eigen::MatrixX3d& imageLandmarks, const SurfaceFitOptions& o,
+                      const std::optional<Plane>& base)
 {
   if (static_cast<Eigen::Index>(modelLandmarks.size()) != imageLandmarks.rows())
     throw Error("surface fit: " + std::to_string(modelLandmarks.size()) + " model landmarks but " +
@@ -83,24 +84,39 @@ SurfaceFit fitSurface(const PreparedModel& pm, const std::vector<SurfacePoint>& 
   fit.aligned.V = fit.global.apply(fit.pass1.V);
   fit.secondsGlobal = since(t);
   t = Clock::now();
-  const ConstrainedLaplacian system(pm.connectivity, fit.aligned, fit.landmarks, o.lsd.weight, "LSD");
+  std::shared_ptr<const ConstrainedLaplacian> system;
+  std::vector<SurfacePoint> controls = fit.landmarks;
+  Eigen::MatrixX3d targets = imageLandmarks;
   fit.lsd = fit.aligned;
-  fit.lsd.V = laplacianSurfaceDeformation(fit.aligned, system, imageLandmarks, o.lsd);
+  if (base) {
+    LimitedDeformation d =
+        laplacianDeformationBelowPlane(fit.aligned, pm.connectivity, fit.landmarks, imageLandmarks, *base, o.lsd, o.baseLimit);
+    fit.lsd.V = std::move(d.V);
+    system = d.system;
+    controls = std::move(d.controls);
+    targets = std::move(d.targets);
+    fit.baseLimitedVertices = d.limitedVertices;
+  } else {
+    system = std::make_shared<const ConstrainedLaplacian>(pm.connectivity, fit.aligned, fit.landmarks, o.lsd.weight, "LSD");
+    fit.lsd.V = laplacianSurfaceDeformation(fit.aligned, *system, imageLandmarks, o.lsd);
+  }
   fit.secondsLsd = since(t);
   t = Clock::now();
+  // Pass 2 keeps the limited vertices where LSD held them, as it keeps the landmarks.
   if (o.pass2.weight == o.lsd.weight && !o.pass2.anchorFeatures)
-    fit.fitted = laplacianSurfaceOptimization(fit.lsd, system, imageLandmarks, o.pass2);
+    fit.fitted = laplacianSurfaceOptimization(fit.lsd, *system, targets, o.pass2);
   else
-    fit.fitted = laplacianSurfaceOptimization(fit.lsd, pm.connectivity, fit.landmarks, imageLandmarks, o.pass2);
+    fit.fitted = laplacianSurfaceOptimization(fit.lsd, pm.connectivity, controls, targets, o.pass2);
   fit.secondsPass2 = since(t);
   return fit;
 }
 
 SurfaceFit fitSurface(const TriangleMesh& model, const std::vector<SurfacePoint>& modelLandmarks,
-                      const Eigen::MatrixX3d& imageLandmarks, const SurfaceFitOptions& o)
+                      const Eigen::MatrixX3d& imageLandmarks, const SurfaceFitOptions& o,
+                      const std::optional<Plane>& base)
 {
   const PreparedModel pm = prepareSurfaceFit(model, o);
-  SurfaceFit fit = fitSurface(pm, modelLandmarks, imageLandmarks, o);
+  SurfaceFit fit = fitSurface(pm, modelLandmarks, imageLandmarks, o, base);
   fit.secondsPass1 = pm.seconds;
   return fit;
 }

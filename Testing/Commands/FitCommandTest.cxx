@@ -58,7 +58,7 @@ TEST(FitCommand, TrueContoursFitTheTrueSurface)
 TEST(FitCommand, DemoSegmentsAndFitsExampleData)
 {
   // The whole pipeline from the images. Acceptance figures that hold today; docs/fit.md has
-  // the one that does not yet (distance against TPS).
+  // the one that does not yet (mean distance against TPS).
   const fs::path out = test::tempDir("demo");
   const auto r = test::runTagmesh("demo -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -68,6 +68,9 @@ TEST(FitCommand, DemoSegmentsAndFitsExampleData)
   EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 0.1);
   EXPECT_GE(s["quality"]["mean"].get<double>(), 0.9);
   EXPECT_GT(s["quality"]["mean"].get<double>(), s["tps"]["quality"]["mean"].get<double>());
+  // The base-plane limit held part of the base rim, and the fit's Hausdorff beats TPS's.
+  EXPECT_GT(s["base_limited_vertices"].get<int>(), 0);
+  EXPECT_LT(s["distance_to_truth_mm"]["hausdorff"].get<double>(), s["tps"]["distance_to_truth_mm"]["hausdorff"].get<double>());
   EXPECT_TRUE(fs::exists(out / "contours.csv"));
   EXPECT_TRUE(fs::exists(out / "markers.vtp"));
   EXPECT_TRUE(fs::exists(out / "slices/SA04_f00.png"));
@@ -119,14 +122,28 @@ TEST(FitCommand, TheOriginalMethodsModelFits)
   const fs::path model = fs::path(TAGMESH_SHARED_DATA_DIR) / "LV_boundary.vtk";
   if (!fs::exists(model))
     GTEST_SKIP() << model << " is absent (../shared/data is not part of a user's clone)";
-  const fs::path out = test::tempDir("fit-paper-model");
-  const auto r = test::runTagmesh("fit --contours " + (kData / "study/truth/contours.csv").string() + " --truth " +
-                                  (kData / "study/truth/surface_f00.vtp").string() + " --model " + model.string() +
-                                  " -o " + out.string());
+  const fs::path out = test::tempDir("fit-paper-model"), free = test::tempDir("fit-paper-model-free");
+  const std::string args = "fit --contours " + (kData / "study/truth/contours.csv").string() + " --truth " +
+                           (kData / "study/truth/surface_f00.vtp").string() + " --model " + model.string() + " --no-fem";
+  const auto r = test::runTagmesh(args + " -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto s = readJson(out / "summary.json");
   EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 0.1);
   EXPECT_LE(s["distance_to_truth_mm"]["mean"].get<double>(), 0.7);
+  // Its slanted base rises between the LA planes: the base-plane limit holds it, which makes
+  // the fit closer than TPS and than the fit without the limit (measured 0.42 / 3.6 mm
+  // against TPS 0.48 / 4.4 mm and 0.51 / 4.5 mm without).
+  const double mean = s["distance_to_truth_mm"]["mean"].get<double>(),
+               hausdorff = s["distance_to_truth_mm"]["hausdorff"].get<double>();
+  EXPECT_GT(s["base_limited_vertices"].get<int>(), 0);
+  EXPECT_LT(mean, s["tps"]["distance_to_truth_mm"]["mean"].get<double>());
+  EXPECT_LT(hausdorff, s["tps"]["distance_to_truth_mm"]["hausdorff"].get<double>());
+  const auto rf = test::runTagmesh(args + " --no-base-limit -o " + free.string());
+  ASSERT_EQ(rf.exitCode, 0) << rf.err;
+  const auto sf = readJson(free / "summary.json");
+  EXPECT_EQ(sf["base_limited_vertices"].get<int>(), 0);
+  EXPECT_LT(hausdorff, sf["distance_to_truth_mm"]["hausdorff"].get<double>() - 0.5);
+  EXPECT_LT(mean, sf["distance_to_truth_mm"]["mean"].get<double>());
 }
 
 TEST(FitCommand, ContoursFromAnotherToolWithAMapping)

@@ -3,6 +3,7 @@
 // LSO pass 1 depends only on the model, so it runs first, in model space (LSO commutes with
 // similarities), and is prepared once per model: prepareSurfaceFit() then fitSurface() for
 // every image.
+#include "tagmesh/deformation/BasePlaneLimit.h"
 #include "tagmesh/deformation/LaplacianSurfaceDeformation.h"
 #include "tagmesh/deformation/LaplacianSurfaceOptimization.h"
 #include "tagmesh/deformation/MeshConnectivity.h"
@@ -10,6 +11,7 @@
 #include "tagmesh/deformation/SurfacePoints.h"
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace tagmesh {
@@ -32,6 +34,7 @@ struct SurfaceFitOptions {
   /// (laplacianSurfaceOptimization() with a system). anchorFeatures = true anchors them,
   /// with a factorisation of its own: same accuracy, about 10 ms slower.
   LsoOptions pass2 = pass2Defaults();
+  BaseLimitOptions baseLimit; ///< with a base plane: how LSD keeps the surface below it
 
   static LsoOptions pass2Defaults()
   {
@@ -59,15 +62,20 @@ struct SurfaceFit {
   TriangleMesh aligned; ///< pass 1 under the global similarity
   TriangleMesh lsd;     ///< after LSD
   TriangleMesh fitted;  ///< after LSO pass 2
+  int baseLimitedVertices = 0; ///< vertices LSD held on the base plane
   /// Wall-clock seconds of each stage (pass1: preparation, 0 when it was prepared before).
   double secondsPass1 = 0, secondsGlobal = 0, secondsLsd = 0, secondsPass2 = 0;
 };
 
 /// The whole framework for one image. `modelLandmarks` are points on the model (vertex or
-/// triangle + barycentric), `imageLandmarks` their targets (m x 3, same order).
+/// triangle + barycentric), `imageLandmarks` their targets (m x 3, same order). With `base`
+/// (the image's base plane, normal pointing away from the apex) no vertex of the fit lies
+/// beyond it (BasePlaneLimit.h).
 SurfaceFit fitSurface(const PreparedModel& model, const std::vector<SurfacePoint>& modelLandmarks,
-                      const Eigen::MatrixX3d& imageLandmarks, const SurfaceFitOptions& options = {});
+                      const Eigen::MatrixX3d& imageLandmarks, const SurfaceFitOptions& options = {},
+                      const std::optional<Plane>& base = std::nullopt);
 SurfaceFit fitSurface(const TriangleMesh& model, const std::vector<SurfacePoint>& modelLandmarks,
-                      const Eigen::MatrixX3d& imageLandmarks, const SurfaceFitOptions& options = {});
+                      const Eigen::MatrixX3d& imageLandmarks, const SurfaceFitOptions& options = {},
+                      const std::optional<Plane>& base = std::nullopt);
 
 } // namespace tagmesh
