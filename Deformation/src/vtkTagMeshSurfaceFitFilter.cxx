@@ -43,6 +43,18 @@ void vtkTagMeshSurfaceFitFilter::SetOptions(const tagmesh::SurfaceFitOptions& op
   this->Modified();
 }
 
+void vtkTagMeshSurfaceFitFilter::SetBasePlane(const tagmesh::Plane& base)
+{
+  this->BasePlane = base;
+  this->Modified();
+}
+
+void vtkTagMeshSurfaceFitFilter::RemoveBasePlane()
+{
+  this->BasePlane.reset();
+  this->Modified();
+}
+
 int vtkTagMeshSurfaceFitFilter::RequestData(vtkInformation*, vtkInformationVector** in, vtkInformationVector* out)
 {
   try {
@@ -58,7 +70,7 @@ int vtkTagMeshSurfaceFitFilter::RequestData(vtkInformation*, vtkInformationVecto
       this->HaveCache = true;
     }
     this->UpdateProgress(0.3);
-    this->Fit = tagmesh::fitSurface(this->Prepared, this->ModelLandmarks, image, this->Options);
+    this->Fit = tagmesh::fitSurface(this->Prepared, this->ModelLandmarks, image, this->Options, this->BasePlane);
     this->UpdateProgress(0.9);
     writeStage(in, out, 0, this->Fit.fitted.V);
     writeStage(in, out, 1, this->Fit.pass1.V);

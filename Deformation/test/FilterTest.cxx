@@ -65,6 +65,16 @@ TEST(SurfaceFitFilter, MatchesTheFreeFunctionAndCachesPass1)
   EXPECT_TRUE(fit->GetPass1WasCached());
   EXPECT_LT((pointsOf(fit->GetOutput(0)) - fitSurface(c.model, c.landmarks, moved).fitted.V).cwiseAbs().maxCoeff(),
             1e-12);
+  // A base plane through the landmarks' highest point (along y) holds the part beyond it.
+  const Plane base = basePlaneThrough(moved, Eigen::Vector3d::UnitY(), moved);
+  fit->SetBasePlane(base);
+  fit->Update();
+  const SurfaceFit limited = fitSurface(c.model, c.landmarks, moved, {}, base);
+  EXPECT_LT((pointsOf(fit->GetOutput(3)) - limited.lsd.V).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_GT(limited.baseLimitedVertices, 0);
+  EXPECT_EQ(fit->GetFit().baseLimitedVertices, limited.baseLimitedVertices);
+  for (Eigen::Index i = 0; i < limited.lsd.V.rows(); ++i)
+    ASSERT_LE(base.signedDistance(limited.lsd.V.row(i).transpose()), BaseLimitOptions{}.tolerance);
 }
 
 TEST(StageFilters, ChainedAsOnePipelineGiveTheFourFilterResult)

@@ -8,6 +8,8 @@
 #include <vtkPolyDataAlgorithm.h>
 #include <vtkSmartPointer.h>
 
+#include <optional>
+
 class vtkPoints;
 
 class vtkTagMeshSurfaceFitFilter : public vtkPolyDataAlgorithm {
@@ -20,6 +22,9 @@ public:
   void SetLandmarks(const std::vector<tagmesh::SurfacePoint>& model, vtkPoints* image);
   void SetOptions(const tagmesh::SurfaceFitOptions& options);
   const tagmesh::SurfaceFitOptions& GetOptions() const { return this->Options; }
+  /// Keep the fit below the image's base plane (BasePlaneLimit.h), or not (the default).
+  void SetBasePlane(const tagmesh::Plane& base);
+  void RemoveBasePlane();
   /// Stages of the last update (landmark embedding, similarity).
   const tagmesh::SurfaceFit& GetFit() const { return this->Fit; }
   /// True when the last update reused the cached pass-1 mesh.
@@ -37,6 +42,7 @@ private:
   tagmesh::SurfaceFitOptions Options;
   std::vector<tagmesh::SurfacePoint> ModelLandmarks;
   vtkSmartPointer<vtkPoints> ImageLandmarks;
+  std::optional<tagmesh::Plane> BasePlane;
   tagmesh::SurfaceFit Fit;
   // Pass-1 cache: the prepared model, and the options' pass-1 part it was made with.
   tagmesh::PreparedModel Prepared;
