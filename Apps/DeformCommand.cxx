@@ -29,7 +29,7 @@ void addDeformCommand(CLI::App& app, const GlobalOptions& global)
     std::string model, landmarks, out, method = "lsd", target = "cotangent";
     SurfaceFitOptions o;
     double tolerance = 0.5;
-    bool json = false;
+    bool json = false, noSliding = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--model", a->model, "Model surface (.vtp .vtk .stl .obj .ply)")->required();
@@ -47,6 +47,7 @@ void addDeformCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("--feature-angle", a->o.pass1.featureAngle, "Keep creases sharper than this (degrees, 0 = off)")
       ->check(CLI::Range(0.0, 180.0))
       ->capture_default_str();
+  cmd->add_flag("--no-sliding", a->noSliding, "lsd: keep the model landmarks where they are (no sliding before LSD)");
   cmd->add_option("--landmark-weight", a->o.lsd.weight, "Landmark weight of LSD and LSO pass 2")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -79,6 +80,7 @@ void addDeformCommand(CLI::App& app, const GlobalOptions& global)
       writeTriangleMesh(pass1, stage.path("pass1.vtp"));
       writeTriangleMesh(fitted, stage.path("tps.vtp"));
     } else {
+      a->o.slide = !a->noSliding;
       const SurfaceFit fit = fitSurface(model, lm.model, lm.image, a->o);
       fitted = fit.fitted;
       onFitted = fit.landmarks;
@@ -87,8 +89,10 @@ void addDeformCommand(CLI::App& app, const GlobalOptions& global)
       writeTriangleMesh(fit.lsd, stage.path("lsd.vtp"));
       summary["seconds"] = {{"lso_pass1", fit.secondsPass1},
                             {"global", fit.secondsGlobal},
+                            {"sliding", fit.secondsSliding},
                             {"lsd", fit.secondsLsd},
                             {"lso_pass2", fit.secondsPass2}};
+      summary["landmark_slide_mm"] = fit.meanSlide;
       summary["global"] = {{"scale", fit.global.scale},
                            {"translation", {fit.global.translation[0], fit.global.translation[1], fit.global.translation[2]}}};
     }

@@ -54,7 +54,7 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
   struct Args {
     std::string study, contours, mapping, model, out, truth;
     int frame = -1;
-    bool keepModelMesh = false, noBaseLimit = false, noFem = false, json = false;
+    bool keepModelMesh = false, noSliding = false, noBaseLimit = false, noFem = false, json = false;
     FitRequest request;
   };
   auto a = std::make_shared<Args>();
@@ -74,6 +74,7 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
       ->check(CLI::Range(2, 10000))
       ->capture_default_str();
   cmd->add_flag("--apex-landmark", a->request.landmarks.apex, "Add the apex landmarks of the LA slices");
+  cmd->add_flag("--no-sliding", a->noSliding, "Keep the model landmarks where the pairing put them (no sliding before LSD)");
   cmd->add_flag("--no-base-limit", a->noBaseLimit,
                 "Let the fit extend beyond the base plane given by the LA contours' ends");
   cmd->add_option("--cell-size", a->request.tets.cellSize, "FEM mesh: largest tetrahedron circumradius, mm")
@@ -102,6 +103,7 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
       r.frame = a->frame;
     r.remeshModel = !a->keepModelMesh;
     r.baseLimit = !a->noBaseLimit;
+    r.fit.slide = !a->noSliding;
     r.fem = !a->noFem;
     ProgressBar bar(global.quiet);
     OutputStage stage(a->out);

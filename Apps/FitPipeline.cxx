@@ -230,8 +230,10 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   }
   const SurfaceFit fit = fitSurface(model, emb.model, emb.image, r.fit, base);
   summary["base_limited_vertices"] = fit.baseLimitedVertices;
+  summary["landmark_slide_mm"] = fit.meanSlide;
   seconds["lso_pass1"] = fit.secondsPass1;
   seconds["global"] = fit.secondsGlobal;
+  seconds["sliding"] = fit.secondsSliding;
   seconds["lsd"] = fit.secondsLsd;
   seconds["lso_pass2"] = fit.secondsPass2;
   writeTriangleMesh(fit.pass1, stage.path("pass1.vtp"));

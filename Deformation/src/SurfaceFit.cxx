@@ -83,6 +83,13 @@ SurfaceFit fitSurface(const PreparedModel& pm, const std::vector<SurfacePoint>& 
   fit.aligned = fit.pass1;
   fit.aligned.V = fit.global.apply(fit.pass1.V);
   fit.secondsGlobal = since(t);
+  if (o.slide) {
+    t = Clock::now();
+    const Eigen::MatrixX3d before = surfacePointPositions(fit.landmarks, fit.aligned);
+    fit.landmarks = slideLandmarks(fit.aligned, pm.connectivity, fit.landmarks, imageLandmarks, o.sliding);
+    fit.meanSlide = (surfacePointPositions(fit.landmarks, fit.aligned) - before).rowwise().norm().mean();
+    fit.secondsSliding = since(t);
+  }
   t = Clock::now();
   std::shared_ptr<const ConstrainedLaplacian> system;
   std::vector<SurfacePoint> controls = fit.landmarks;

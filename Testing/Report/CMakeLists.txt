@@ -3,8 +3,13 @@
 # (Testing/Data/Baseline, regenerated only by scripts/update-baselines.sh) with explicit
 # tolerances. Run under xvfb-run (scripts/test.sh does).
 set(example ${PROJECT_SOURCE_DIR}/ExampleData)
-set(baseline ${PROJECT_SOURCE_DIR}/Testing/Data/Baseline)
 set(work ${PROJECT_BINARY_DIR}/Testing/report)
+# itkTestDriver writes its .base/.test/.diff pictures of a failure next to the baseline: it
+# compares against copies in the build tree, so the source tree stays clean.
+set(baseline ${work}/baseline)
+foreach(b fit_anterior fit_lateral fit_base seg_SA04_f00 seg_LA01_f00)
+  configure_file(${PROJECT_SOURCE_DIR}/Testing/Data/Baseline/${b}.png ${baseline}/${b}.png COPYONLY)
+endforeach()
 
 find_program(TAGMESH_CHROMIUM NAMES chromium chromium-browser)
 add_test(NAME Report.LoadsInHeadlessChromium

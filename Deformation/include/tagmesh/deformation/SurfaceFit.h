@@ -4,6 +4,7 @@
 // similarities), and is prepared once per model: prepareSurfaceFit() then fitSurface() for
 // every image.
 #include "tagmesh/deformation/BasePlaneLimit.h"
+#include "tagmesh/deformation/LandmarkSliding.h"
 #include "tagmesh/deformation/LaplacianSurfaceDeformation.h"
 #include "tagmesh/deformation/LaplacianSurfaceOptimization.h"
 #include "tagmesh/deformation/MeshConnectivity.h"
@@ -19,6 +20,9 @@ namespace tagmesh {
 struct SurfaceFitOptions {
   int pass1Stride = 70;  ///< pass-1 anchors: every 70th vertex (40 on the 2833-vertex model)
   LsoOptions pass1;      ///< pass 1: creases anchored, vertices projected back onto the model
+  /// Slide the landmarks along the aligned model before LSD (LandmarkSliding.h).
+  bool slide = true;
+  SlidingOptions sliding;
   LsdOptions lsd = lsdDefaults(); ///< landmark weight, rotation iterations
   /// After the global similarity the remaining rotations are small: LSD started from the
   /// landmarks' similarity needs no re-estimation here (same accuracy measured with 0, 1 and
@@ -57,14 +61,15 @@ PreparedModel prepareSurfaceFit(const TriangleMesh& model, const SurfaceFitOptio
 
 struct SurfaceFit {
   TriangleMesh pass1;   ///< model after LSO pass 1 (model space)
-  std::vector<SurfacePoint> landmarks; ///< the model landmarks embedded in the pass-1 mesh
+  std::vector<SurfacePoint> landmarks; ///< the model landmarks in the pass-1 mesh (slid, with options.slide)
+  double meanSlide = 0; ///< mean distance the landmarks slid on the aligned model, mm
   Similarity global;    ///< model -> image
   TriangleMesh aligned; ///< pass 1 under the global similarity
   TriangleMesh lsd;     ///< after LSD
   TriangleMesh fitted;  ///< after LSO pass 2
   int baseLimitedVertices = 0; ///< vertices LSD held on the base plane
   /// Wall-clock seconds of each stage (pass1: preparation, 0 when it was prepared before).
-  double secondsPass1 = 0, secondsGlobal = 0, secondsLsd = 0, secondsPass2 = 0;
+  double secondsPass1 = 0, secondsGlobal = 0, secondsSliding = 0, secondsLsd = 0, secondsPass2 = 0;
 };
 
 /// The whole framework for one image. `modelLandmarks` are points on the model (vertex or
