@@ -283,6 +283,13 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
     const TriangleMesh truth = readTriangleMesh(r.truth);
     summary["distance_to_truth_mm"] = distanceJson(fit.fitted, truth);
     summary["tps"]["distance_to_truth_mm"] = distanceJson(tps, truth);
+    if (r.fit.slide) {
+      // TPS through the fit's slid pairs as well, so that the score shows what sliding alone gives.
+      const std::vector<SurfacePoint> slid = embedOnSurface(surfacePointPositions(fit.landmarks, fit.pass1), input);
+      const TriangleMesh tpsSlid = thinPlateSplineWarp(input, surfacePointPositions(slid, input), emb.image);
+      summary["tps"]["with_slid_landmarks"] = {{"quality", qualityJson(tpsSlid)},
+                                               {"distance_to_truth_mm", distanceJson(tpsSlid, truth)}};
+    }
     summary["truth"] = std::filesystem::absolute(r.truth).string();
   }
   seconds["total"] = since(t0);

@@ -57,8 +57,7 @@ TEST(FitCommand, TrueContoursFitTheTrueSurface)
 
 TEST(FitCommand, DemoSegmentsAndFitsExampleData)
 {
-  // The whole pipeline from the images. Acceptance figures that hold today; docs/fit.md has
-  // the one that does not yet (mean distance against TPS).
+  // The whole pipeline from the images: the acceptance figures of the demo.
   const fs::path out = test::tempDir("demo");
   const auto r = test::runTagmesh("demo -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -68,8 +67,11 @@ TEST(FitCommand, DemoSegmentsAndFitsExampleData)
   EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 0.1);
   EXPECT_GE(s["quality"]["mean"].get<double>(), 0.9);
   EXPECT_GT(s["quality"]["mean"].get<double>(), s["tps"]["quality"]["mean"].get<double>());
-  // The base-plane limit held part of the base rim, and the fit's Hausdorff beats TPS's.
+  // The base-plane limit held part of the base rim, the landmarks slid, and the fit is closer
+  // to the truth than TPS (measured 0.362 / 2.29 mm against 0.367 / 2.35 mm).
   EXPECT_GT(s["base_limited_vertices"].get<int>(), 0);
+  EXPECT_GT(s["landmark_slide_mm"].get<double>(), 0.05);
+  EXPECT_LT(s["distance_to_truth_mm"]["mean"].get<double>(), s["tps"]["distance_to_truth_mm"]["mean"].get<double>());
   EXPECT_LT(s["distance_to_truth_mm"]["hausdorff"].get<double>(), s["tps"]["distance_to_truth_mm"]["hausdorff"].get<double>());
   EXPECT_TRUE(fs::exists(out / "contours.csv"));
   EXPECT_TRUE(fs::exists(out / "markers.vtp"));
@@ -130,20 +132,26 @@ TEST(FitCommand, TheOriginalMethodsModelFits)
   const auto s = readJson(out / "summary.json");
   EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 0.1);
   EXPECT_LE(s["distance_to_truth_mm"]["mean"].get<double>(), 0.7);
-  // Its slanted base rises between the LA planes: the base-plane limit holds it, which makes
-  // the fit closer than TPS and than the fit without the limit (measured 0.42 / 3.6 mm
-  // against TPS 0.48 / 4.4 mm and 0.51 / 4.5 mm without).
+  // Its slanted base rises between the LA planes: the base-plane limit holds it; its pairs
+  // are far off along the surface: sliding takes the shear out. Both make the fit closer than
+  // TPS and than the fit without them (measured 0.35 / 3.6 mm, quality 0.92, against TPS
+  // 0.48 / 4.4 mm, 0.88, and 0.51 / 4.5 mm, 0.84 without).
   const double mean = s["distance_to_truth_mm"]["mean"].get<double>(),
-               hausdorff = s["distance_to_truth_mm"]["hausdorff"].get<double>();
+               hausdorff = s["distance_to_truth_mm"]["hausdorff"].get<double>(),
+               quality = s["quality"]["mean"].get<double>();
   EXPECT_GT(s["base_limited_vertices"].get<int>(), 0);
   EXPECT_LT(mean, s["tps"]["distance_to_truth_mm"]["mean"].get<double>());
   EXPECT_LT(hausdorff, s["tps"]["distance_to_truth_mm"]["hausdorff"].get<double>());
-  const auto rf = test::runTagmesh(args + " --no-base-limit -o " + free.string());
+  EXPECT_GE(quality, 0.9);
+  EXPECT_GT(quality, s["tps"]["quality"]["mean"].get<double>());
+  const auto rf = test::runTagmesh(args + " --no-base-limit --no-sliding -o " + free.string());
   ASSERT_EQ(rf.exitCode, 0) << rf.err;
   const auto sf = readJson(free / "summary.json");
   EXPECT_EQ(sf["base_limited_vertices"].get<int>(), 0);
+  EXPECT_EQ(sf["landmark_slide_mm"].get<double>(), 0.0);
   EXPECT_LT(hausdorff, sf["distance_to_truth_mm"]["hausdorff"].get<double>() - 0.5);
-  EXPECT_LT(mean, sf["distance_to_truth_mm"]["mean"].get<double>());
+  EXPECT_LT(mean, sf["distance_to_truth_mm"]["mean"].get<double>() - 0.1);
+  EXPECT_GT(quality, sf["quality"]["mean"].get<double>() + 0.05);
 }
 
 TEST(FitCommand, ContoursFromAnotherToolWithAMapping)
