@@ -20,7 +20,12 @@ void printFitSummary(const nlohmann::json& s, const std::string& out)
             << "  landmark residual max " << formatNumber(s["landmark_residual_mm"]["max"].get<double>(), 4)
             << " mm; radius ratio mean " << formatNumber(q["mean"].get<double>(), 3) << ", min "
             << formatNumber(q["min"].get<double>(), 3) << " (TPS baseline "
-            << formatNumber(s["tps"]["quality"]["mean"].get<double>(), 3) << ")\n";
+            << formatNumber(s["tps"]["quality"]["mean"].get<double>(), 3) << ")\n"
+            << "  landmarks slid " << formatNumber(s["landmark_slide_mm"].get<double>(), 2) << " mm on average; "
+            << s["base_limited_vertices"].get<int>() << " vertices held on the base plane\n";
+  if (!s["landmarks_left_out"].empty())
+    std::cout << "  " << s["landmarks_left_out"].size()
+              << " landmarks left out: each contradicts a nearer one (listed in summary.json)\n";
   if (s.contains("distance_to_truth_mm")) {
     const auto& d = s["distance_to_truth_mm"];
     const auto& b = s["tps"]["distance_to_truth_mm"];

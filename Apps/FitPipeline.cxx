@@ -12,6 +12,7 @@
 #include "tagmesh/deformation/TetEmbedding.h"
 #include "tagmesh/deformation/ThinPlateSpline.h"
 #include "tagmesh/deformation/TriangleQuality.h"
+#include "tagmesh/landmarks/ContradictingLandmarks.h"
 #include "tagmesh/landmarks/LandmarkPointSets.h"
 #include "tagmesh/landmarks/LVFrame.h"
 #include "tagmesh/segmentation/CsvTable.h"
@@ -27,6 +28,15 @@
 
 namespace tagmesh::app {
 namespace {
+
+double meanEdgeLength(const TriangleMesh& m)
+{
+  double s = 0;
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+    for (int j = 0; j < 3; ++j)
+      s += (m.V.row(m.F(f, j)) - m.V.row(m.F(f, (j + 1) % 3))).norm();
+  return m.F.rows() > 0 ? s / (3.0 * static_cast<double>(m.F.rows())) : 1.0;
+}
 
 /// The image landmarks at both ends of every long-axis contour: the base ends.
 Eigen::MatrixX3d longAxisBaseEnds(const LandmarkSet& lm)
@@ -213,7 +223,26 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   // Landmarks.
   report(0.7, "landmarks");
   t = std::chrono::steady_clock::now();
-  const LandmarkSet lm = pairLandmarks(groupSliceContours(contours, frame, r.columns.roles), model.V, model.F, r.landmarks);
+  LandmarkSet lm = pairLandmarks(groupSliceContours(contours, frame, r.columns.roles), model.V, model.F, r.landmarks);
+  // Pairs that contradict a nearer one (SA and LA samples where the contours cross) are left
+  // out of the fit and of TPS, and listed.
+  {
+    const std::vector<Contradiction> bad = contradictingLandmarks(lm.pairs, meanEdgeLength(model));
+    std::vector<char> drop(lm.pairs.size(), 0);
+    nlohmann::json list = nlohmann::json::array();
+    for (const Contradiction& c : bad) {
+      drop[c.dropped] = 1;
+      const LandmarkPair &d = lm.pairs[c.dropped], &k = lm.pairs[c.kept];
+      list.push_back({{"id", d.id}, {"label", d.label}, {"slice", d.slice}, {"index", d.index}, {"contradicts_id", k.id},
+                      {"model_distance_mm", c.modelDistance}, {"image_distance_mm", c.imageDistance}});
+    }
+    std::vector<LandmarkPair> kept;
+    for (std::size_t i = 0; i < lm.pairs.size(); ++i)
+      if (!drop[i])
+        kept.push_back(lm.pairs[i]);
+    lm.pairs = std::move(kept);
+    summary["landmarks_left_out"] = list;
+  }
   writeLandmarks(lm.pairs, stage.path("landmarks.csv"));
   writeLandmarkPointSets(lm.pairs, stage.path("landmarks_image.vtp"), stage.path("landmarks_model.vtp"));
   const EmbeddedLandmarks emb = embedLandmarks(lm.pairs, model, "landmarks", 1e-6);

@@ -43,6 +43,22 @@ std::vector<SurfacePoint> slideLandmarks(const TriangleMesh& mesh, std::shared_p
   TriangleMesh onSoft{S, mesh.F};
   const Eigen::MatrixX3d start = surfacePointPositions(landmarks, onSoft);
 
+  // A landmark may not slide to within half an edge of another: two controls that close,
+  // with targets apart, would tear the surface between them.
+  double edge = 0;
+  for (const Eigen::Vector2i& e : c.edges)
+    edge += (mesh.V.row(e[0]) - mesh.V.row(e[1])).norm();
+  const double separation = c.edges.empty() ? 0.0 : 0.5 * edge / static_cast<double>(c.edges.size());
+  const Eigen::MatrixX3d original = surfacePointPositions(landmarks, mesh);
+  Eigen::MatrixX3d placed = original; // on `mesh`: final for those done, original for the rest
+  auto tooClose = [&](std::size_t k, const SurfacePoint& q) {
+    const Eigen::Vector3d x = surfacePointPositions({q}, mesh).row(0).transpose();
+    for (Eigen::Index j = 0; j < placed.rows(); ++j)
+      if (j != static_cast<Eigen::Index>(k) && (placed.row(j).transpose() - x).norm() < separation)
+        return true;
+    return false;
+  };
+
   std::vector<SurfacePoint> out = landmarks;
   std::vector<int> seen(static_cast<std::size_t>(mesh.F.rows()), -1), queue;
   for (std::size_t k = 0; k < landmarks.size(); ++k) {
@@ -61,8 +77,11 @@ std::vector<SurfacePoint> slideLandmarks(const TriangleMesh& mesh, std::shared_p
         const Eigen::Vector3d x = closestPointOnTriangle(t, a, b, cc);
         const double d = (x - t).squaredNorm();
         if (d < best && (x - s0).norm() <= o.radius) {
-          best = d;
-          out[k] = surfacePointIn(onSoft, f, x);
+          const SurfacePoint q = surfacePointIn(onSoft, f, x);
+          if (!tooClose(k, q)) {
+            best = d;
+            out[k] = q;
+          }
         }
       }
       for (int j = 0; j < 3; ++j) {
@@ -78,6 +97,7 @@ std::vector<SurfacePoint> slideLandmarks(const TriangleMesh& mesh, std::shared_p
         }
       }
     }
+    placed.row(static_cast<Eigen::Index>(k)) = surfacePointPositions({out[k]}, mesh).row(0);
   }
   return out;
 }

@@ -75,9 +75,17 @@ TEST(LandmarkSliding, TakesOutTheTangentialOffsetAndBringsLsdCloser)
   const std::vector<SurfacePoint> slid = slideLandmarks(s.mesh, s.c, s.landmarks, T);
   const Eigen::MatrixX3d P = surfacePointPositions(slid, s.mesh);
   const double after = TurnedSphere::meanTangential(P, T);
-  EXPECT_LT(after, 0.4 * before) << "before " << before << " after " << after; // measured 0.31
-  // Every slid point stays within the radius of where it was.
+  EXPECT_LT(after, 0.4 * before) << "before " << before << " after " << after; // measured 0.33
+  // Every slid point stays within the radius of where it was, and no point that moved is
+  // within half an edge of another (the icosphere's edges are about 1.9 mm).
   EXPECT_LE((P - s.points).rowwise().norm().maxCoeff(), SlidingOptions{}.radius + 1e-9);
+  double edge = 0;
+  for (const Eigen::Vector2i& e : s.c->edges)
+    edge += (s.mesh.V.row(e[0]) - s.mesh.V.row(e[1])).norm() / static_cast<double>(s.c->edges.size());
+  for (Eigen::Index i = 0; i < P.rows(); ++i)
+    for (Eigen::Index j = i + 1; j < P.rows(); ++j)
+      if ((P.row(i) - s.points.row(i)).norm() > 0 || (P.row(j) - s.points.row(j)).norm() > 0)
+        EXPECT_GE((P.row(i) - P.row(j)).norm(), 0.5 * edge - 1e-9) << i << " " << j;
   const double errOriginal = s.lsdRadiusError(s.landmarks, T, 10.5), errSlid = s.lsdRadiusError(slid, T, 10.5);
   EXPECT_LT(errSlid, 0.5 * errOriginal) << "original " << errOriginal << " slid " << errSlid;
   std::cout << "tangential offset " << before << " -> " << after << " mm, LSD radius error " << errOriginal << " -> "

@@ -93,6 +93,19 @@ TEST(FitCommand, DemoSegmentsAndFitsExampleData)
   EXPECT_TRUE(fs::exists(out / "myocardium.feb"));
   EXPECT_TRUE(fs::exists(out / "markers_fem.csv"));
   EXPECT_TRUE(fs::exists(out / "markers_fem.vtp"));
+
+  // Denser sampling puts SA and LA samples a fraction of a millimetre apart where the contours
+  // cross: the contradicting ones are left out and listed, and no slide brings two landmarks
+  // that close, so the fit stays free of spikes (before: Hausdorff 8.7 mm).
+  const fs::path dense = test::tempDir("demo-dense");
+  const auto rd = test::runTagmesh("fit --contours " + (out / "contours.csv").string() + " --truth " +
+                                   (kData / "study/truth/surface_f00.vtp").string() +
+                                   " --sa-points 20 --la-points 24 --no-fem -o " + dense.string());
+  ASSERT_EQ(rd.exitCode, 0) << rd.err;
+  const auto sd = readJson(dense / "summary.json");
+  EXPECT_GT(sd["landmarks_left_out"].size(), 0u);
+  EXPECT_LE(sd["distance_to_truth_mm"]["hausdorff"].get<double>(), 3.0);
+  EXPECT_LE(sd["landmark_residual_mm"]["max"].get<double>(), 0.1);
 }
 
 TEST(FitCommand, FailureInALateStageLeavesNoOutput)

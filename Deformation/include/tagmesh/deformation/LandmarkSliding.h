@@ -9,7 +9,8 @@
 // landmark is moved to the point of that soft surface nearest its image landmark, within a
 // radius and on a part of the surface facing the same way (so an endocardial landmark stays
 // on the endocardium). The new points keep their triangle and barycentric coordinates, which
-// are valid on the undeformed mesh too (same triangles).
+// are valid on the undeformed mesh too (same triangles). No landmark slides to within half
+// an edge of another.
 #include "tagmesh/deformation/MeshConnectivity.h"
 #include "tagmesh/deformation/SurfacePoints.h"
 
