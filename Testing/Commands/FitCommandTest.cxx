@@ -148,7 +148,7 @@ TEST(FitCommand, TheOriginalMethodsModelFits)
   // Its slanted base rises between the LA planes: the base-plane limit holds it; its pairs
   // are far off along the surface: sliding takes the shear out. Both make the fit closer than
   // TPS and than the fit without them (measured 0.35 / 3.6 mm, quality 0.92, against TPS
-  // 0.48 / 4.4 mm, 0.88, and 0.51 / 4.5 mm, 0.84 without).
+  // 0.47 / 4.2 mm, 0.88, and 0.49 / 4.5 mm, 0.86 without).
   const double mean = s["distance_to_truth_mm"]["mean"].get<double>(),
                hausdorff = s["distance_to_truth_mm"]["hausdorff"].get<double>(),
                quality = s["quality"]["mean"].get<double>();
