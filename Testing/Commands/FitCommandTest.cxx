@@ -106,6 +106,25 @@ TEST(FitCommand, DemoSegmentsAndFitsExampleData)
   EXPECT_GT(sd["landmarks_left_out"].size(), 0u);
   EXPECT_LE(sd["distance_to_truth_mm"]["hausdorff"].get<double>(), 3.0);
   EXPECT_LE(sd["landmark_residual_mm"]["max"].get<double>(), 0.1);
+
+  // The original method's model on the same segmented contours: the bounds that hold (its
+  // Hausdorff distance, 3.4 mm, does not: docs/fit.md), and better than TPS on all three.
+  const fs::path paper = fs::path(TAGMESH_SHARED_DATA_DIR) / "LV_boundary.vtk";
+  if (!fs::exists(paper))
+    GTEST_SKIP() << paper << " is absent (../shared/data is not part of a user's clone)";
+  const fs::path lvb = test::tempDir("demo-lv-boundary");
+  const auto rl = test::runTagmesh("fit --contours " + (out / "contours.csv").string() + " --truth " +
+                                   (kData / "study/truth/surface_f00.vtp").string() + " --model " + paper.string() +
+                                   " --no-fem -o " + lvb.string());
+  ASSERT_EQ(rl.exitCode, 0) << rl.err;
+  const auto sl = readJson(lvb / "summary.json");
+  EXPECT_LE(sl["distance_to_truth_mm"]["mean"].get<double>(), 0.7);
+  EXPECT_LE(sl["landmark_residual_mm"]["max"].get<double>(), 0.1);
+  EXPECT_GE(sl["quality"]["mean"].get<double>(), 0.9);
+  EXPECT_GT(sl["quality"]["mean"].get<double>(), sl["tps"]["quality"]["mean"].get<double>());
+  EXPECT_LT(sl["distance_to_truth_mm"]["mean"].get<double>(), sl["tps"]["distance_to_truth_mm"]["mean"].get<double>());
+  EXPECT_LT(sl["distance_to_truth_mm"]["hausdorff"].get<double>(),
+            sl["tps"]["distance_to_truth_mm"]["hausdorff"].get<double>());
 }
 
 TEST(FitCommand, FailureInALateStageLeavesNoOutput)
