@@ -79,6 +79,9 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
       ->check(CLI::Range(2, 10000))
       ->capture_default_str();
   cmd->add_flag("--apex-landmark", a->request.landmarks.apex, "Add the apex landmarks of the LA slices");
+  cmd->add_option("--lsd-iterations", a->request.fit.lsd.iterations, "LSD rotation re-estimations")
+      ->check(CLI::Range(0, 20))
+      ->capture_default_str();
   cmd->add_flag("--no-sliding", a->noSliding, "Keep the model landmarks where the pairing put them (no sliding before LSD)");
   cmd->add_flag("--no-base-limit", a->noBaseLimit,
                 "Let the fit extend beyond the base plane given by the LA contours' ends");
