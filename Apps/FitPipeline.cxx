@@ -6,6 +6,7 @@
 #include "tagmesh/deformation/IsotropicRemeshing.h"
 #include "tagmesh/deformation/LandmarkEmbedding.h"
 #include "tagmesh/deformation/MeshIO.h"
+#include "tagmesh/deformation/MeshMeasures.h"
 #include "tagmesh/deformation/SurfaceValidation.h"
 #include "tagmesh/deformation/QualityReport.h"
 #include "tagmesh/deformation/SurfaceDistance.h"
@@ -28,15 +29,6 @@
 
 namespace tagmesh::app {
 namespace {
-
-double meanEdgeLength(const TriangleMesh& m)
-{
-  double s = 0;
-  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
-    for (int j = 0; j < 3; ++j)
-      s += (m.V.row(m.F(f, j)) - m.V.row(m.F(f, (j + 1) % 3))).norm();
-  return m.F.rows() > 0 ? s / (3.0 * static_cast<double>(m.F.rows())) : 1.0;
-}
 
 /// The image landmarks at both ends of every long-axis contour: the base ends.
 Eigen::MatrixX3d longAxisBaseEnds(const LandmarkSet& lm)

@@ -1,28 +1,16 @@
 #include "tagmesh/deformation/LandmarkSliding.h"
 
 #include "tagmesh/deformation/ConstrainedLaplacian.h"
+#include "tagmesh/deformation/Laplacian.h"
 #include "tagmesh/deformation/LaplacianSurfaceDeformation.h"
+#include "tagmesh/deformation/MeshMeasures.h"
 #include "tagmesh/deformation/SurfaceDistance.h"
 #include "tagmesh/segmentation/Error.h"
-
-#include <Eigen/Geometry>
 
 #include <cmath>
 #include <string>
 
 namespace tagmesh {
-namespace {
-
-Eigen::Vector3d faceNormal(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, int f)
-{
-  const Eigen::Vector3d a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
-  const Eigen::Vector3d n = (b - a).cross(c - a);
-  const double l = n.norm();
-  return l > 0 ? Eigen::Vector3d(n / l) : Eigen::Vector3d::Zero();
-}
-
-} // namespace
-
 std::vector<SurfacePoint> slideLandmarks(const TriangleMesh& mesh, std::shared_ptr<const MeshConnectivity> connectivity,
                                          const std::vector<SurfacePoint>& landmarks, const Eigen::MatrixX3d& targets,
                                          const SlidingOptions& o)
@@ -45,10 +33,7 @@ std::vector<SurfacePoint> slideLandmarks(const TriangleMesh& mesh, std::shared_p
 
   // A landmark may not slide to within half an edge of another: two controls that close,
   // with targets apart, would tear the surface between them.
-  double edge = 0;
-  for (const Eigen::Vector2i& e : c.edges)
-    edge += (mesh.V.row(e[0]) - mesh.V.row(e[1])).norm();
-  const double separation = c.edges.empty() ? 0.0 : 0.5 * edge / static_cast<double>(c.edges.size());
+  const double separation = 0.5 * meanEdgeLength(mesh);
   const Eigen::MatrixX3d original = surfacePointPositions(landmarks, mesh);
   Eigen::MatrixX3d placed = original; // on `mesh`: final for those done, original for the rest
   auto tooClose = [&](std::size_t k, const SurfacePoint& q) {
@@ -64,7 +49,7 @@ std::vector<SurfacePoint> slideLandmarks(const TriangleMesh& mesh, std::shared_p
   for (std::size_t k = 0; k < landmarks.size(); ++k) {
     const SurfacePoint& p = landmarks[k];
     const int f0 = p.triangle >= 0 ? p.triangle : c.vertexFaces[c.faceStart[p.vertex]];
-    const Eigen::Vector3d n0 = faceNormal(S, mesh.F, f0), t = targets.row(static_cast<Eigen::Index>(k)).transpose(),
+    const Eigen::Vector3d n0 = faceNormal(onSoft, f0), t = targets.row(static_cast<Eigen::Index>(k)).transpose(),
                           s0 = start.row(static_cast<Eigen::Index>(k)).transpose();
     double best = (s0 - t).squaredNorm();
     // Breadth-first over the triangles around the landmark whose corners lie within the radius.
@@ -72,15 +57,15 @@ std::vector<SurfacePoint> slideLandmarks(const TriangleMesh& mesh, std::shared_p
     seen[f0] = static_cast<int>(k);
     for (std::size_t q = 0; q < queue.size(); ++q) {
       const int f = queue[q];
-      if (faceNormal(S, mesh.F, f).dot(n0) >= o.minCosine) {
+      if (faceNormal(onSoft, f).dot(n0) >= o.minCosine) {
         const Eigen::Vector3d a = S.row(mesh.F(f, 0)), b = S.row(mesh.F(f, 1)), cc = S.row(mesh.F(f, 2));
         const Eigen::Vector3d x = closestPointOnTriangle(t, a, b, cc);
         const double d = (x - t).squaredNorm();
         if (d < best && (x - s0).norm() <= o.radius) {
-          const SurfacePoint q = surfacePointIn(onSoft, f, x);
-          if (!tooClose(k, q)) {
+          const SurfacePoint slid = surfacePointIn(onSoft, f, x);
+          if (!tooClose(k, slid)) {
             best = d;
-            out[k] = q;
+            out[k] = slid;
           }
         }
       }

@@ -74,6 +74,12 @@ Eigen::SparseMatrix<double> cotangentLaplacian(const TriangleMesh& m)
   return L;
 }
 
+Eigen::Vector3d faceNormal(const TriangleMesh& m, int f)
+{
+  const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), c = m.V.row(m.F(f, 2));
+  return (b - a).cross(c - a).normalized(); // Eigen leaves a zero vector zero
+}
+
 Eigen::MatrixX3d vertexNormals(const TriangleMesh& m)
 {
   Eigen::MatrixX3d N = Eigen::MatrixX3d::Zero(m.V.rows(), 3);

@@ -35,12 +35,6 @@ Eigen::MatrixX3d lsoTargetDelta(const TriangleMesh& mesh, const MeshConnectivity
 
 namespace {
 
-Eigen::Vector3d faceNormal(const TriangleMesh& m, int f)
-{
-  const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), c = m.V.row(m.F(f, 2));
-  return (b - a).cross(c - a).normalized();
-}
-
 /// Crease edges (by index into c.edges).
 std::vector<char> creaseEdges(const TriangleMesh& m, const MeshConnectivity& c, double degrees)
 {

@@ -29,6 +29,15 @@ double surfaceArea(const TriangleMesh& m)
   return s;
 }
 
+double meanEdgeLength(const TriangleMesh& m)
+{
+  double s = 0;
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+    for (int j = 0; j < 3; ++j)
+      s += (m.V.row(m.F(f, j)) - m.V.row(m.F(f, (j + 1) % 3))).norm();
+  return m.F.rows() > 0 ? s / (3.0 * static_cast<double>(m.F.rows())) : 0.0;
+}
+
 MeshTopology meshTopology(const TriangleMesh& m)
 {
   MeshTopology t;

@@ -22,6 +22,9 @@ struct MeshConnectivity;
 /// L_c V of cotangentLaplacian(), computed edge by edge without building the matrix.
 Eigen::MatrixX3d cotangentDelta(const TriangleMesh& mesh, const MeshConnectivity& connectivity);
 
+/// Unit normal of triangle f (zero for a degenerate triangle).
+Eigen::Vector3d faceNormal(const TriangleMesh& mesh, int f);
+
 /// Unit vertex normals: area-weighted sums of the incident triangles' normals.
 Eigen::MatrixX3d vertexNormals(const TriangleMesh& mesh);
 

@@ -9,6 +9,9 @@ namespace tagmesh {
 /// positive when the triangles face outwards. mm^3.
 double enclosedVolume(const TriangleMesh& mesh);
 double surfaceArea(const TriangleMesh& mesh);
+/// Mean length of the triangles' edges (each edge once per triangle: on a closed surface, the
+/// mean over the edges). 0 for a mesh without triangles.
+double meanEdgeLength(const TriangleMesh& mesh);
 
 struct MeshTopology {
   int boundaryEdges = 0;     ///< edges with one triangle
