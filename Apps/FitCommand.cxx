@@ -83,6 +83,14 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
       ->check(CLI::Range(0, 20))
       ->capture_default_str();
   cmd->add_flag("--no-sliding", a->noSliding, "Keep the model landmarks where the pairing put them (no sliding before LSD)");
+  cmd->add_option("--contour-rounds", a->request.fit.contours.rounds,
+                  "Rounds of LSD pulling the surface's cuts by the slice planes onto the contours (0: off)")
+      ->check(CLI::Range(0, 20))
+      ->capture_default_str();
+  cmd->add_option("--contour-weight", a->request.fit.contours.scale,
+                  "Weight of a contour point relative to a landmark's")
+      ->check(CLI::Range(1e-4, 1.0))
+      ->capture_default_str();
   cmd->add_flag("--no-base-limit", a->noBaseLimit,
                 "Let the fit extend beyond the base plane given by the LA contours' ends");
   cmd->add_option("--cell-size", a->request.tets.cellSize, "FEM mesh: largest tetrahedron circumradius, mm")

@@ -52,6 +52,30 @@ Eigen::MatrixX3d longAxisBaseEnds(const LandmarkSet& lm)
   return E;
 }
 
+/// The slices' contours with their planes, for contour attraction and its measure.
+std::vector<PlaneContours> toPlaneContours(const std::vector<SliceContours>& slices)
+{
+  std::vector<PlaneContours> out;
+  for (const SliceContours& s : slices) {
+    PlaneContours p;
+    p.slice = s.slice;
+    p.plane.point = s.planePoint;
+    p.plane.normal = s.normal;
+    p.endo = s.endo;
+    p.epi = s.epi;
+    p.closed = s.closed();
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+/// How far a surface's cuts by the slice planes lie from the slices' contours.
+nlohmann::json contourDistanceJson(const TriangleMesh& surface, const std::vector<PlaneContours>& contours)
+{
+  const ContourDistance d = contourDistance(surface, contours);
+  return {{"mean", d.mean}, {"max", d.max}, {"cut_points", d.points}};
+}
+
 double since(std::chrono::steady_clock::time_point t0)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -215,7 +239,8 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   // Landmarks.
   report(0.7, "landmarks");
   t = std::chrono::steady_clock::now();
-  LandmarkSet lm = pairLandmarks(groupSliceContours(contours, frame, r.columns.roles), model.V, model.F, r.landmarks);
+  const std::vector<SliceContours> slices = groupSliceContours(contours, frame, r.columns.roles);
+  LandmarkSet lm = pairLandmarks(slices, model.V, model.F, r.landmarks);
   // Pairs that contradict a nearer one (SA and LA samples where the contours cross) are left
   // out of the fit and of TPS, and listed.
   {
@@ -249,8 +274,10 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
     if (ends.rows() >= 3)
       base = basePlaneThrough(ends, lm.imageFrame.axis, emb.image);
   }
-  const SurfaceFit fit = fitSurface(model, emb.model, emb.image, r.fit, base);
+  const std::vector<PlaneContours> planeContours = toPlaneContours(slices);
+  const SurfaceFit fit = fitSurface(model, emb.model, emb.image, r.fit, base, planeContours);
   summary["base_limited_vertices"] = fit.baseLimitedVertices;
+  summary["contour_points"] = fit.contourPoints;
   summary["landmark_slide_mm"] = fit.meanSlide;
   seconds["lso_pass1"] = fit.secondsPass1;
   seconds["global"] = fit.secondsGlobal;
@@ -264,6 +291,7 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   const Eigen::VectorXd res = (surfacePointPositions(fit.landmarks, fit.fitted) - emb.image).rowwise().norm();
   summary["landmark_residual_mm"] = {{"mean", res.mean()}, {"max", res.maxCoeff()}};
   summary["quality"] = qualityJson(fit.fitted);
+  summary["contour_distance_mm"] = contourDistanceJson(fit.fitted, planeContours);
 
   // The baseline: thin-plate spline of the input model through the same landmarks.
   report(0.85, "thin-plate-spline baseline");
@@ -272,7 +300,7 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   const TriangleMesh tps = thinPlateSplineWarp(input, surfacePointPositions(onInput, input), emb.image);
   seconds["tps"] = since(t);
   writeTriangleMesh(tps, stage.path("tps.vtp"));
-  summary["tps"] = {{"quality", qualityJson(tps)}};
+  summary["tps"] = {{"quality", qualityJson(tps)}, {"contour_distance_mm", contourDistanceJson(tps, planeContours)}};
 
   // The fitted surface's own LV frame: the FEM surfaces and the report's cameras use it.
   const LVFrame fittedFrame = modelLVFrame(fit.fitted.V, fit.fitted.F);

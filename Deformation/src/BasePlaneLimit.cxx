@@ -35,7 +35,8 @@ LimitedDeformation laplacianDeformationBelowPlane(const TriangleMesh& mesh,
                                                   std::shared_ptr<const MeshConnectivity> connectivity,
                                                   const std::vector<SurfacePoint>& landmarks,
                                                   const Eigen::MatrixX3d& targets, const Plane& base,
-                                                  const LsdOptions& lsd, const BaseLimitOptions& o)
+                                                  const LsdOptions& lsd, const BaseLimitOptions& o,
+                                                  const Eigen::VectorXd& scales)
 {
   if (!(base.point.allFinite() && base.normal.allFinite() && std::abs(base.normal.norm() - 1) < 1e-9))
     throw Error("base plane: point and unit normal must be finite");
@@ -44,13 +45,17 @@ LimitedDeformation laplacianDeformationBelowPlane(const TriangleMesh& mesh,
   if (static_cast<Eigen::Index>(landmarks.size()) != targets.rows())
     throw Error("base plane: " + std::to_string(landmarks.size()) + " landmarks but " +
                 std::to_string(targets.rows()) + " targets");
+  if (scales.size() != 0 && scales.size() != targets.rows())
+    throw Error("base plane: " + std::to_string(scales.size()) + " scales for " + std::to_string(targets.rows()) +
+                " landmarks");
   LimitedDeformation d;
   d.controls = landmarks;
+  Eigen::VectorXd s = scales.size() != 0 ? scales : Eigen::VectorXd::Ones(targets.rows());
   d.targets = targets;
   std::vector<char> limited(mesh.V.rows(), 0);
   std::vector<int> held;
   for (int round = 0;; ++round) {
-    d.system = std::make_shared<const ConstrainedLaplacian>(connectivity, mesh, d.controls, lsd.weight, "LSD");
+    d.system = std::make_shared<const ConstrainedLaplacian>(connectivity, mesh, d.controls, lsd.weight, "LSD", s);
     d.V = laplacianSurfaceDeformation(mesh, *d.system, d.targets, lsd);
     d.rounds = round;
     std::vector<int> beyond;
@@ -67,6 +72,8 @@ LimitedDeformation laplacianDeformationBelowPlane(const TriangleMesh& mesh,
       held.push_back(i);
       d.controls.push_back(SurfacePoint::atVertex(i));
     }
+    s.conservativeResize(static_cast<Eigen::Index>(d.controls.size()));
+    s.tail(static_cast<Eigen::Index>(beyond.size())).setOnes();
     // Every held vertex keeps its place in the plane as the last solve moved it along it.
     d.targets.conservativeResize(static_cast<Eigen::Index>(d.controls.size()), 3);
     for (std::size_t k = 0; k < held.size(); ++k) {

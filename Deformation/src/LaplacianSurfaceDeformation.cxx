@@ -96,7 +96,8 @@ Eigen::MatrixX3d linearizedSolve(const TriangleMesh& mesh, const ConstrainedLapl
   }
   Eigen::SparseMatrix<double> A3(3 * n, 3 * n);
   A3.setFromTriplets(t.begin(), t.end());
-  const Eigen::SparseMatrix<double> C = surfacePointMatrix(system.points(), mesh);
+  const Eigen::VectorXd& s = system.scales();
+  const Eigen::SparseMatrix<double> C = s.asDiagonal() * surfacePointMatrix(system.points(), mesh);
   std::vector<Eigen::Triplet<double>> tc;
   for (int col = 0; col < C.outerSize(); ++col)
     for (Eigen::SparseMatrix<double>::InnerIterator it(C, col); it; ++it)
@@ -110,7 +111,7 @@ Eigen::MatrixX3d linearizedSolve(const TriangleMesh& mesh, const ConstrainedLapl
   chol.factor(Eigen::SparseMatrix<double>(A3.transpose() * A3) + w2 * (C3t * C3), "LSD (linearised)");
   Eigen::VectorXd t3(3 * targets.rows());
   for (Eigen::Index k = 0; k < targets.rows(); ++k)
-    t3.segment<3>(3 * k) = targets.row(k).transpose();
+    t3.segment<3>(3 * k) = s(k) * targets.row(k).transpose();
   const Eigen::VectorXd x = chol.solve(w2 * (C3t * t3));
   Eigen::MatrixX3d V(n, 3);
   for (Eigen::Index i = 0; i < n; ++i)

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace tagmesh {
 namespace {
@@ -67,8 +68,10 @@ PreparedModel prepareSurfaceFit(const TriangleMesh& model, const SurfaceFitOptio
 
 SurfaceFit fitSurface(const PreparedModel& pm, const std::vector<SurfacePoint>& modelLandmarks,
                       const Eigen::MatrixX3d& imageLandmarks, const SurfaceFitOptions& o,
-                      const std::optional<Plane>& base)
+                      const std::optional<Plane>& base, const std::vector<PlaneContours>& contours)
 {
+  if (!(o.contours.rounds >= 0 && std::isfinite(o.contours.scale) && o.contours.scale > 0))
+    throw Error("surface fit: contour rounds must not be negative, their weight must be positive");
   if (static_cast<Eigen::Index>(modelLandmarks.size()) != imageLandmarks.rows())
     throw Error("surface fit: " + std::to_string(modelLandmarks.size()) + " model landmarks but " +
                 std::to_string(imageLandmarks.rows()) + " image landmarks");
@@ -92,38 +95,67 @@ SurfaceFit fitSurface(const PreparedModel& pm, const std::vector<SurfacePoint>& 
   }
   t = Clock::now();
   std::shared_ptr<const ConstrainedLaplacian> system;
-  std::vector<SurfacePoint> controls = fit.landmarks;
-  Eigen::MatrixX3d targets = imageLandmarks;
+  std::vector<SurfacePoint> controls;
+  Eigen::MatrixX3d targets;
   fit.lsd = fit.aligned;
-  if (base) {
-    LimitedDeformation d =
-        laplacianDeformationBelowPlane(fit.aligned, pm.connectivity, fit.landmarks, imageLandmarks, *base, o.lsd, o.baseLimit);
-    fit.lsd.V = std::move(d.V);
-    system = d.system;
-    controls = std::move(d.controls);
-    targets = std::move(d.targets);
-    fit.baseLimitedVertices = d.limitedVertices;
-  } else {
-    system = std::make_shared<const ConstrainedLaplacian>(pm.connectivity, fit.aligned, fit.landmarks, o.lsd.weight, "LSD");
-    fit.lsd.V = laplacianSurfaceDeformation(fit.aligned, *system, imageLandmarks, o.lsd);
+  // LSD through the landmarks and the soft points `extra` (with the base limit when given).
+  const auto deform = [&](const std::vector<SurfacePoint>& extra, const Eigen::MatrixX3d& extraTargets, double scale) {
+    std::vector<SurfacePoint> points = fit.landmarks;
+    points.insert(points.end(), extra.begin(), extra.end());
+    Eigen::MatrixX3d to(imageLandmarks.rows() + extraTargets.rows(), 3);
+    to << imageLandmarks, extraTargets;
+    Eigen::VectorXd scales = Eigen::VectorXd::Ones(to.rows());
+    scales.tail(extraTargets.rows()).setConstant(scale);
+    if (base) {
+      LimitedDeformation d =
+          laplacianDeformationBelowPlane(fit.aligned, pm.connectivity, points, to, *base, o.lsd, o.baseLimit, scales);
+      fit.lsd.V = std::move(d.V);
+      system = d.system;
+      controls = std::move(d.controls);
+      targets = std::move(d.targets);
+      fit.baseLimitedVertices = d.limitedVertices;
+    } else {
+      system = std::make_shared<const ConstrainedLaplacian>(pm.connectivity, fit.aligned, points, o.lsd.weight, "LSD",
+                                                            scales);
+      fit.lsd.V = laplacianSurfaceDeformation(fit.aligned, *system, to, o.lsd);
+      controls = std::move(points);
+      targets = std::move(to);
+    }
+  };
+  deform({}, Eigen::MatrixX3d(0, 3), 1.0);
+  for (int round = 0; round < o.contours.rounds && !contours.empty(); ++round) {
+    const ContourPairs cp = contourPairs(fit.lsd, contours, o.contours);
+    fit.contourPoints = static_cast<int>(cp.points.size());
+    if (cp.points.empty())
+      break;
+    deform(cp.points, cp.targets, o.contours.scale);
   }
   fit.secondsLsd = since(t);
   t = Clock::now();
   // Pass 2 keeps the limited vertices where LSD held them, as it keeps the landmarks.
   if (o.pass2.weight == o.lsd.weight && !o.pass2.anchorFeatures)
     fit.fitted = laplacianSurfaceOptimization(fit.lsd, *system, targets, o.pass2);
-  else
-    fit.fitted = laplacianSurfaceOptimization(fit.lsd, pm.connectivity, controls, targets, o.pass2);
+  else {
+    // A factorisation of its own holds every control with one weight: the hard ones only.
+    std::vector<SurfacePoint> hard;
+    std::vector<Eigen::Index> rows;
+    for (std::size_t k = 0; k < controls.size(); ++k)
+      if (system->scales()(static_cast<Eigen::Index>(k)) == 1.0) {
+        hard.push_back(controls[k]);
+        rows.push_back(static_cast<Eigen::Index>(k));
+      }
+    fit.fitted = laplacianSurfaceOptimization(fit.lsd, pm.connectivity, hard, targets(rows, Eigen::all), o.pass2);
+  }
   fit.secondsPass2 = since(t);
   return fit;
 }
 
 SurfaceFit fitSurface(const TriangleMesh& model, const std::vector<SurfacePoint>& modelLandmarks,
                       const Eigen::MatrixX3d& imageLandmarks, const SurfaceFitOptions& o,
-                      const std::optional<Plane>& base)
+                      const std::optional<Plane>& base, const std::vector<PlaneContours>& contours)
 {
   const PreparedModel pm = prepareSurfaceFit(model, o);
-  SurfaceFit fit = fitSurface(pm, modelLandmarks, imageLandmarks, o, base);
+  SurfaceFit fit = fitSurface(pm, modelLandmarks, imageLandmarks, o, base, contours);
   fit.secondsPass1 = pm.seconds;
   return fit;
 }

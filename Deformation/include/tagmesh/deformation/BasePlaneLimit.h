@@ -41,11 +41,13 @@ struct LimitedDeformation {
 };
 
 /// LSD of `mesh` (the globally aligned model) taking `landmarks` to `targets`, with no vertex
-/// beyond `base`. Throws Error when the active set has not settled after maxRounds.
+/// beyond `base`; `scales` weigh the landmarks relative to LSD's weight (all 1 when empty;
+/// the held vertices have 1). Throws Error when the active set has not settled after maxRounds.
 LimitedDeformation laplacianDeformationBelowPlane(const TriangleMesh& mesh,
                                                   std::shared_ptr<const MeshConnectivity> connectivity,
                                                   const std::vector<SurfacePoint>& landmarks,
                                                   const Eigen::MatrixX3d& targets, const Plane& base,
-                                                  const LsdOptions& lsd = {}, const BaseLimitOptions& options = {});
+                                                  const LsdOptions& lsd = {}, const BaseLimitOptions& options = {},
+                                                  const Eigen::VectorXd& scales = {});
 
 } // namespace tagmesh

@@ -4,6 +4,7 @@
 // similarities), and is prepared once per model: prepareSurfaceFit() then fitSurface() for
 // every image.
 #include "tagmesh/deformation/BasePlaneLimit.h"
+#include "tagmesh/deformation/ContourAttraction.h"
 #include "tagmesh/deformation/LandmarkSliding.h"
 #include "tagmesh/deformation/LaplacianSurfaceDeformation.h"
 #include "tagmesh/deformation/LaplacianSurfaceOptimization.h"
@@ -39,6 +40,7 @@ struct SurfaceFitOptions {
   /// with a factorisation of its own: same accuracy, about 10 ms slower.
   LsoOptions pass2 = pass2Defaults();
   BaseLimitOptions baseLimit; ///< with a base plane: how LSD keeps the surface below it
+  ContourAttractionOptions contours; ///< with contours: LSD pulls the surface's cuts onto them
 
   static LsoOptions pass2Defaults()
   {
@@ -68,6 +70,7 @@ struct SurfaceFit {
   TriangleMesh lsd;     ///< after LSD
   TriangleMesh fitted;  ///< after LSO pass 2
   int baseLimitedVertices = 0; ///< vertices LSD held on the base plane
+  int contourPoints = 0;        ///< cut points LSD pulled onto the contours in its last round
   /// Wall-clock seconds of each stage (pass1: preparation, 0 when it was prepared before).
   double secondsPass1 = 0, secondsGlobal = 0, secondsSliding = 0, secondsLsd = 0, secondsPass2 = 0;
 };
@@ -75,12 +78,16 @@ struct SurfaceFit {
 /// The whole framework for one image. `modelLandmarks` are points on the model (vertex or
 /// triangle + barycentric), `imageLandmarks` their targets (m x 3, same order). With `base`
 /// (the image's base plane, normal pointing away from the apex) no vertex of the fit lies
-/// beyond it (BasePlaneLimit.h).
+/// beyond it (BasePlaneLimit.h). With `contours` (the image slices' contours the landmarks
+/// were sampled from), LSD also pulls the surface's cuts by the slice planes onto them
+/// (ContourAttraction.h).
 SurfaceFit fitSurface(const PreparedModel& model, const std::vector<SurfacePoint>& modelLandmarks,
                       const Eigen::MatrixX3d& imageLandmarks, const SurfaceFitOptions& options = {},
-                      const std::optional<Plane>& base = std::nullopt);
+                      const std::optional<Plane>& base = std::nullopt,
+                      const std::vector<PlaneContours>& contours = {});
 SurfaceFit fitSurface(const TriangleMesh& model, const std::vector<SurfacePoint>& modelLandmarks,
                       const Eigen::MatrixX3d& imageLandmarks, const SurfaceFitOptions& options = {},
-                      const std::optional<Plane>& base = std::nullopt);
+                      const std::optional<Plane>& base = std::nullopt,
+                      const std::vector<PlaneContours>& contours = {});
 
 } // namespace tagmesh

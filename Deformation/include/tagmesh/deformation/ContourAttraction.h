@@ -1,0 +1,58 @@
+#pragma once
+// The image gives whole contours, the landmarks only samples of them (14 mm apart around the
+// epicardium at the default sampling): between the samples a fitted surface cut by a slice
+// plane can stray from the slice's contours by millimetres where the model is shaped unlike
+// the subject. Contour attraction closes the gap the ICP way: cut the surface by each slice
+// plane, pair every cut point with the nearest point of the slice's contour of the matching
+// wall, and solve LSD again with those pairs as soft controls beside the landmarks.
+#include "tagmesh/deformation/BasePlaneLimit.h"
+#include "tagmesh/deformation/SurfacePoints.h"
+#include "tagmesh/deformation/TriangleMesh.h"
+
+#include <vector>
+
+namespace tagmesh {
+
+/// One image slice's contours: points in order, in the slice's plane.
+struct PlaneContours {
+  std::string slice;           ///< for messages
+  Plane plane;                 ///< unit normal, either sign
+  Eigen::MatrixX3d endo, epi;  ///< empty when absent
+  bool closed = true;          ///< short-axis: closed loops; long-axis: open curves
+};
+
+struct ContourAttractionOptions {
+  int rounds = 1;            ///< cut-and-solve rounds after LSD (0: off)
+  /// Weight of a cut point relative to a landmark's: 0.01 x LSD's 100 = 1, the weight of a
+  /// Laplacian row, so the contours guide the surface between the landmarks without
+  /// overriding its shape where SA and LA contours disagree by a millimetre.
+  double scale = 0.01;
+  double maxDistance = 3.0;  ///< mm; farther cut points are not paired (segmentation gaps)
+  /// A cut point is paired only when its nearest contour is nearer than this fraction of the
+  /// other wall's, so that no point is pulled across the myocardium.
+  double ambiguity = 0.5;
+};
+
+/// Cut points of a surface paired with contour points.
+struct ContourPairs {
+  std::vector<SurfacePoint> points; ///< where the surface crosses a slice plane
+  Eigen::MatrixX3d targets;         ///< the nearest contour points (m x 3)
+  Eigen::VectorXd distances;        ///< |cut point - target|, mm
+};
+
+/// The surface's cut by every slice plane (one point per crossed edge), each paired with the
+/// nearest point of that slice's contours: not beyond an open contour's ends, within
+/// maxDistance, and unambiguously nearer one wall. Throws Error for a non-finite contour or
+/// a plane without a unit normal.
+ContourPairs contourPairs(const TriangleMesh& surface, const std::vector<PlaneContours>& contours,
+                          const ContourAttractionOptions& options = {});
+
+/// How far the surface's cuts lie from the contours: every cut point paired as above but
+/// without the distance limit (mean and max, mm; zeros when nothing is cut).
+struct ContourDistance {
+  double mean = 0, max = 0;
+  int points = 0;
+};
+ContourDistance contourDistance(const TriangleMesh& surface, const std::vector<PlaneContours>& contours);
+
+} // namespace tagmesh
