@@ -67,10 +67,15 @@ TEST(FitCommand, DemoSegmentsAndFitsExampleData)
   EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 0.1);
   EXPECT_GE(s["quality"]["mean"].get<double>(), 0.9);
   EXPECT_GT(s["quality"]["mean"].get<double>(), s["tps"]["quality"]["mean"].get<double>());
-  // The base-plane limit held part of the base rim, the landmarks slid, and the fit is closer
-  // to the truth than TPS (measured 0.362 / 2.29 mm against 0.367 / 2.35 mm).
+  // The base-plane limit held part of the base rim, the landmarks slid, the cuts by the slice
+  // planes were pulled onto the contours (closer to them than TPS's: measured 0.08 against
+  // 0.15 mm), and the fit is closer to the truth than TPS (measured 0.345 / 2.21 mm against
+  // 0.367 / 2.35 mm).
   EXPECT_GT(s["base_limited_vertices"].get<int>(), 0);
   EXPECT_GT(s["landmark_slide_mm"].get<double>(), 0.05);
+  EXPECT_GT(s["contour_points"].get<int>(), 1000);
+  EXPECT_LT(s["contour_distance_mm"]["mean"].get<double>(),
+            0.7 * s["tps"]["contour_distance_mm"]["mean"].get<double>());
   EXPECT_LT(s["distance_to_truth_mm"]["mean"].get<double>(), s["tps"]["distance_to_truth_mm"]["mean"].get<double>());
   EXPECT_LT(s["distance_to_truth_mm"]["hausdorff"].get<double>(), s["tps"]["distance_to_truth_mm"]["hausdorff"].get<double>());
   EXPECT_TRUE(fs::exists(out / "contours.csv"));
@@ -108,7 +113,7 @@ TEST(FitCommand, DemoSegmentsAndFitsExampleData)
   EXPECT_LE(sd["landmark_residual_mm"]["max"].get<double>(), 0.1);
 
   // The original method's model on the same segmented contours: the bounds that hold (its
-  // Hausdorff distance, 3.4 mm, does not: docs/fit.md), and better than TPS on all three.
+  // Hausdorff distance, 3.3 mm, does not: docs/fit.md), and better than TPS on all three.
   const fs::path paper = fs::path(TAGMESH_SHARED_DATA_DIR) / "LV_boundary.vtk";
   if (!fs::exists(paper))
     GTEST_SKIP() << paper << " is absent (../shared/data is not part of a user's clone)";
@@ -165,9 +170,11 @@ TEST(FitCommand, TheOriginalMethodsModelFits)
   EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 0.1);
   EXPECT_LE(s["distance_to_truth_mm"]["mean"].get<double>(), 0.7);
   // Its slanted base rises between the LA planes: the base-plane limit holds it; its pairs
-  // are far off along the surface: sliding takes the shear out. Both make the fit closer than
-  // TPS and than the fit without them (measured 0.35 / 3.6 mm, quality 0.92, against TPS
-  // 0.47 / 4.2 mm, 0.88, and 0.49 / 4.5 mm, 0.86 without).
+  // are far off along the surface: sliding takes the shear out; between the landmarks its cuts
+  // stray from the contours: attraction pulls them on. They make the fit closer than TPS and
+  // than the fit without them (measured 0.23 / 3.1 mm, quality 0.92, against TPS 0.47 / 4.2 mm,
+  // 0.88; 0.34 / 4.5 mm, 0.86 without the limit and sliding; 0.35 / 3.6 mm and contour
+  // distance 0.20 mm instead of 0.03 mm without attraction).
   const double mean = s["distance_to_truth_mm"]["mean"].get<double>(),
                hausdorff = s["distance_to_truth_mm"]["hausdorff"].get<double>(),
                quality = s["quality"]["mean"].get<double>();
@@ -182,8 +189,16 @@ TEST(FitCommand, TheOriginalMethodsModelFits)
   EXPECT_EQ(sf["base_limited_vertices"].get<int>(), 0);
   EXPECT_EQ(sf["landmark_slide_mm"].get<double>(), 0.0);
   EXPECT_LT(hausdorff, sf["distance_to_truth_mm"]["hausdorff"].get<double>() - 0.5);
-  EXPECT_LT(mean, sf["distance_to_truth_mm"]["mean"].get<double>() - 0.1);
+  EXPECT_LT(mean, sf["distance_to_truth_mm"]["mean"].get<double>() - 0.05);
   EXPECT_GT(quality, sf["quality"]["mean"].get<double>() + 0.05);
+  const fs::path plain = test::tempDir("fit-paper-model-no-attraction");
+  const auto rp = test::runTagmesh(args + " --contour-rounds 0 -o " + plain.string());
+  ASSERT_EQ(rp.exitCode, 0) << rp.err;
+  const auto sp = readJson(plain / "summary.json");
+  EXPECT_EQ(sp["contour_points"].get<int>(), 0);
+  EXPECT_LT(mean, sp["distance_to_truth_mm"]["mean"].get<double>() - 0.05);
+  EXPECT_LT(hausdorff, sp["distance_to_truth_mm"]["hausdorff"].get<double>());
+  EXPECT_LT(s["contour_distance_mm"]["mean"].get<double>(), 0.5 * sp["contour_distance_mm"]["mean"].get<double>());
 }
 
 TEST(FitCommand, ContoursFromAnotherToolWithAMapping)
