@@ -22,7 +22,11 @@ void printFitSummary(const nlohmann::json& s, const std::string& out)
             << formatNumber(q["min"].get<double>(), 3) << " (TPS baseline "
             << formatNumber(s["tps"]["quality"]["mean"].get<double>(), 3) << ")\n"
             << "  landmarks slid " << formatNumber(s["landmark_slide_mm"].get<double>(), 2) << " mm on average; "
-            << s["base_limited_vertices"].get<int>() << " vertices held on the base plane\n";
+            << s["base_limited_vertices"].get<int>() << " vertices held on the base plane\n"
+            << "  cuts by the slice planes to the contours: mean "
+            << formatNumber(s["contour_distance_mm"]["mean"].get<double>(), 3) << " mm, max "
+            << formatNumber(s["contour_distance_mm"]["max"].get<double>(), 2) << " mm (TPS baseline "
+            << formatNumber(s["tps"]["contour_distance_mm"]["mean"].get<double>(), 3) << " mm)\n";
   if (!s["landmarks_left_out"].empty())
     std::cout << "  " << s["landmarks_left_out"].size()
               << " landmarks left out: each contradicts a nearer one (listed in summary.json)\n";

@@ -1,6 +1,9 @@
 #include "tagmesh/deformation/ContourAttraction.h"
 
+#include "tagmesh/deformation/Laplacian.h"
 #include "tagmesh/segmentation/Error.h"
+
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +15,7 @@ namespace {
 struct Nearest {
   double distance = std::numeric_limits<double>::infinity();
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d tangent = Eigen::Vector3d::UnitX(); ///< of the nearest segment, unit
   bool atEnd = false; ///< the nearest point is an open curve's end: the curve stops short
 };
 
@@ -30,6 +34,8 @@ Nearest nearestOnCurve(const Eigen::Vector3d& p, const Eigen::MatrixX3d& c, bool
     if (dist < n.distance) {
       n.distance = dist;
       n.point = q;
+      if (len2 > 0)
+        n.tangent = d / std::sqrt(len2);
       n.atEnd = !closed && ((k == 0 && t == 0.0) || (k == segments - 1 && t == 1.0));
     }
   }
@@ -73,6 +79,14 @@ ContourPairs pairCuts(const TriangleMesh& surface, const std::vector<PlaneContou
         const int w = walls[0].distance <= walls[1].distance ? 0 : 1;
         const Nearest& n = walls[w];
         if (!std::isfinite(n.distance) || n.atEnd || n.distance > limit || n.distance > ambiguity * walls[1 - w].distance)
+          continue;
+        // The triangle must cross the plane along the contour, not across it (within 80
+        // degrees): where an LA plane grazes the base cap near a curve's end, the cap's
+        // triangles face along the curve, and pulling them onto it folds the rim.
+        const Eigen::Vector3d fn = faceNormal(surface, static_cast<int>(f));
+        const Eigen::Vector3d inPlane = fn - fn.dot(s.plane.normal) * s.plane.normal;
+        const Eigen::Vector3d across = s.plane.normal.cross(n.tangent);
+        if (!(inPlane.norm() > 0) || std::abs(inPlane.normalized().dot(across)) < std::cos(80 * M_PI / 180))
           continue;
         // Barycentric coordinates in face f: weight 1-t on a, t on b.
         double bary[3] = {0, 0, 0};

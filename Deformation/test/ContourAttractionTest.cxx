@@ -78,6 +78,14 @@ TEST(ContourAttraction, LeavesOutFarAmbiguousAndBeyondOpenEnds)
   EXPECT_LT(half.points.size(), 0.6 * all);
   const Eigen::MatrixX3d at = surfacePointPositions(half.points, kSphere);
   EXPECT_GT(at.col(1).minCoeff(), -0.5);
+  // A contour that crosses the cut instead of running along it (a radial segment through the
+  // cut circle): the cut points within 1.5 mm of the crossing (their triangles face within 9
+  // degrees of the segment) would be pulled sideways along the surface.
+  Eigen::MatrixX3d radial(2, 3);
+  radial << 5, 0, h, 15, 0, h;
+  ContourAttractionOptions close;
+  close.maxDistance = 1.5;
+  EXPECT_TRUE(contourPairs(kSphere, {slice(h, {}, radial, false)}, close).points.empty());
   // Bad input.
   PlaneContours tilted = slice(h, {}, circle(epi, h, 72));
   tilted.plane.normal = Eigen::Vector3d(0, 0, 2);

@@ -42,7 +42,8 @@ struct ContourPairs {
 
 /// The surface's cut by every slice plane (one point per crossed edge), each paired with the
 /// nearest point of that slice's contours: not beyond an open contour's ends, within
-/// maxDistance, and unambiguously nearer one wall. Throws Error for a non-finite contour or
+/// maxDistance, unambiguously nearer one wall, and on a triangle that crosses the plane along
+/// the contour rather than grazing across it. Throws Error for a non-finite contour or
 /// a plane without a unit normal.
 ContourPairs contourPairs(const TriangleMesh& surface, const std::vector<PlaneContours>& contours,
                           const ContourAttractionOptions& options = {});
