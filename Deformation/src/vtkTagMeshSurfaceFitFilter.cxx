@@ -55,6 +55,12 @@ void vtkTagMeshSurfaceFitFilter::RemoveBasePlane()
   this->Modified();
 }
 
+void vtkTagMeshSurfaceFitFilter::SetContours(const std::vector<tagmesh::PlaneContours>& contours)
+{
+  this->Contours = contours;
+  this->Modified();
+}
+
 int vtkTagMeshSurfaceFitFilter::RequestData(vtkInformation*, vtkInformationVector** in, vtkInformationVector* out)
 {
   try {
@@ -70,7 +76,8 @@ int vtkTagMeshSurfaceFitFilter::RequestData(vtkInformation*, vtkInformationVecto
       this->HaveCache = true;
     }
     this->UpdateProgress(0.3);
-    this->Fit = tagmesh::fitSurface(this->Prepared, this->ModelLandmarks, image, this->Options, this->BasePlane);
+    this->Fit = tagmesh::fitSurface(this->Prepared, this->ModelLandmarks, image, this->Options, this->BasePlane,
+                                    this->Contours);
     this->UpdateProgress(0.9);
     writeStage(in, out, 0, this->Fit.fitted.V);
     writeStage(in, out, 1, this->Fit.pass1.V);

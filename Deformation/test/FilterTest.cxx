@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -75,6 +77,23 @@ TEST(SurfaceFitFilter, MatchesTheFreeFunctionAndCachesPass1)
   EXPECT_EQ(fit->GetFit().baseLimitedVertices, limited.baseLimitedVertices);
   for (Eigen::Index i = 0; i < limited.lsd.V.rows(); ++i)
     ASSERT_LE(base.signedDistance(limited.lsd.V.row(i).transpose()), BaseLimitOptions{}.tolerance);
+  // Contours: a circle 1.2 mm outside the image of the model's cut by z = 5, attracting the
+  // fit's cut by that plane.
+  fit->RemoveBasePlane();
+  PlaneContours ring;
+  ring.slice = "z=5";
+  ring.epi.resize(180, 3);
+  for (int k = 0; k < 180; ++k) {
+    const double a = 2 * M_PI * k / 180, r = std::sqrt(31.0 * 31.0 - 25.0);
+    ring.epi.row(k) << 1.2 * r * std::cos(a) + 5, 1.2 * r * std::sin(a), 1.2 * 5 - 3;
+  }
+  ring.plane.point = Eigen::Vector3d(5, 0, 1.2 * 5 - 3);
+  fit->SetContours({ring});
+  fit->Update();
+  const SurfaceFit attracted = fitSurface(c.model, c.landmarks, moved, {}, std::nullopt, {ring});
+  EXPECT_GT(attracted.contourPoints, 0);
+  EXPECT_EQ(fit->GetFit().contourPoints, attracted.contourPoints);
+  EXPECT_LT((pointsOf(fit->GetOutput(0)) - attracted.fitted.V).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 TEST(StageFilters, ChainedAsOnePipelineGiveTheFourFilterResult)

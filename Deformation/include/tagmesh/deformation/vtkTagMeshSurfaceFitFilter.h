@@ -25,6 +25,9 @@ public:
   /// Keep the fit below the image's base plane (BasePlaneLimit.h), or not (the default).
   void SetBasePlane(const tagmesh::Plane& base);
   void RemoveBasePlane();
+  /// The image slices' contours that LSD pulls the surface's cuts onto (ContourAttraction.h;
+  /// none by default: landmarks only).
+  void SetContours(const std::vector<tagmesh::PlaneContours>& contours);
   /// Stages of the last update (landmark embedding, similarity).
   const tagmesh::SurfaceFit& GetFit() const { return this->Fit; }
   /// True when the last update reused the cached pass-1 mesh.
@@ -43,6 +46,7 @@ private:
   std::vector<tagmesh::SurfacePoint> ModelLandmarks;
   vtkSmartPointer<vtkPoints> ImageLandmarks;
   std::optional<tagmesh::Plane> BasePlane;
+  std::vector<tagmesh::PlaneContours> Contours;
   tagmesh::SurfaceFit Fit;
   // Pass-1 cache: the prepared model, and the options' pass-1 part it was made with.
   tagmesh::PreparedModel Prepared;
