@@ -125,10 +125,10 @@ SurfaceFit fitSurface(const PreparedModel& pm, const std::vector<SurfacePoint>& 
   deform({}, Eigen::MatrixX3d(0, 3), 1.0);
   for (int round = 0; round < o.contours.rounds && !contours.empty(); ++round) {
     const ContourPairs cp = contourPairs(fit.lsd, contours, o.contours);
-    fit.contourPoints = static_cast<int>(cp.points.size());
     if (cp.points.empty())
       break;
     deform(cp.points, cp.targets, o.contours.scale);
+    fit.contourPoints = static_cast<int>(cp.points.size());
   }
   fit.secondsLsd = since(t);
   t = Clock::now();
@@ -136,11 +136,13 @@ SurfaceFit fitSurface(const PreparedModel& pm, const std::vector<SurfacePoint>& 
   if (o.pass2.weight == o.lsd.weight && !o.pass2.anchorFeatures)
     fit.fitted = laplacianSurfaceOptimization(fit.lsd, *system, targets, o.pass2);
   else {
-    // A factorisation of its own holds every control with one weight: the hard ones only.
+    // A factorisation of its own holds every control with one weight: the hard ones only,
+    // without the contour points (after the landmarks, before the held base vertices).
+    const std::size_t softBegin = fit.landmarks.size(), softEnd = softBegin + fit.contourPoints;
     std::vector<SurfacePoint> hard;
     std::vector<Eigen::Index> rows;
     for (std::size_t k = 0; k < controls.size(); ++k)
-      if (system->scales()(static_cast<Eigen::Index>(k)) == 1.0) {
+      if (k < softBegin || k >= softEnd) {
         hard.push_back(controls[k]);
         rows.push_back(static_cast<Eigen::Index>(k));
       }
