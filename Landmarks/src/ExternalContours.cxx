@@ -77,11 +77,11 @@ std::vector<ContourPoint> readExternalContours(const std::filesystem::path& path
       throw Error(path.string() + ": line " + std::to_string(r + 2) + ": column " + c.label + " has '" + raw +
                   "', which maps to neither endo nor epi (give a label mapping)");
     p.x = {t.number(r, cx), t.number(r, cy), t.number(r, cz)};
-    p.frame = hasFrame ? static_cast<int>(t.integer(r, t.column(c.frame))) : 0;
+    p.frame = hasFrame ? t.smallInteger(r, t.column(c.frame)) : 0;
     if (p.frame < 0)
       throw Error(path.string() + ": row " + std::to_string(r + 1) + ", column '" + c.frame + "': frame " +
                   std::to_string(p.frame) + " is negative");
-    p.index = hasIndex ? static_cast<int>(t.integer(r, t.column(c.index))) : static_cast<int>(r);
+    p.index = hasIndex ? t.smallInteger(r, t.column(c.index)) : static_cast<int>(r);
     out.push_back(p);
   }
   if (out.empty())

@@ -17,7 +17,7 @@ std::vector<ContourPoint> readContours(const std::filesystem::path& path)
   for (std::size_t r = 0; r < t.rowCount(); ++r) {
     ContourPoint p;
     p.slice = t.text(r, cs);
-    p.frame = static_cast<int>(t.integer(r, cf));
+    p.frame = t.smallInteger(r, cf);
     if (p.frame < 0)
       throw Error(path.string() + ": row " + std::to_string(r + 1) + ", column 'frame': " + std::to_string(p.frame) +
                   " is negative");
@@ -25,7 +25,7 @@ std::vector<ContourPoint> readContours(const std::filesystem::path& path)
     if (p.label != "endo" && p.label != "epi")
       throw Error(path.string() + ": row " + std::to_string(r + 1) + ", column 'label': expected endo or epi, found '" +
                   p.label + "'");
-    p.index = static_cast<int>(t.integer(r, ci));
+    p.index = t.smallInteger(r, ci);
     p.x = {t.number(r, cx), t.number(r, cy), t.number(r, cz)};
     if (pixel) {
       p.u = t.number(r, cu);

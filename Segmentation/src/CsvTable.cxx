@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace tagmesh {
@@ -130,6 +131,14 @@ long CsvTable::integer(std::size_t row, std::size_t col) const
   if (s.empty() || *end != '\0' || errno == ERANGE)
     throw Error(where(row, col) + ": expected an integer, found '" + s + "'");
   return v;
+}
+
+int CsvTable::smallInteger(std::size_t row, std::size_t col) const
+{
+  const long v = integer(row, col);
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    throw Error(where(row, col) + ": " + rows_[row][col] + " is out of range");
+  return static_cast<int>(v);
 }
 
 void CsvTable::addRow(std::vector<std::string> row)

@@ -29,9 +29,9 @@ std::vector<LandmarkPair> readLandmarks(const std::filesystem::path& path)
     p.model = {t.number(r, cmx), t.number(r, cmy), t.number(r, cmz)};
     p.image = {t.number(r, cix), t.number(r, ciy), t.number(r, ciz)};
     if (t.hasColumn("index"))
-      p.index = static_cast<int>(t.integer(r, t.column("index")));
+      p.index = t.smallInteger(r, t.column("index"));
     if (bary) {
-      p.triangle = static_cast<int>(t.integer(r, t.column("triangle")));
+      p.triangle = t.smallInteger(r, t.column("triangle"));
       if (p.triangle < -1)
         throw Error(path.string() + ": row " + std::to_string(r + 1) + ", column 'triangle': " +
                     std::to_string(p.triangle) + " is not a triangle id (-1: embed at the closest point)");

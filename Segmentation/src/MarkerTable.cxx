@@ -20,9 +20,9 @@ std::vector<MarkerPoint> readMarkers(const std::filesystem::path& path)
     MarkerPoint m;
     m.id = t.integer(r, cid);
     m.slice = t.text(r, cs);
-    m.frame = static_cast<int>(t.integer(r, cf));
-    m.i = static_cast<int>(t.integer(r, ci));
-    m.j = static_cast<int>(t.integer(r, cj));
+    m.frame = t.smallInteger(r, cf);
+    m.i = t.smallInteger(r, ci);
+    m.j = t.smallInteger(r, cj);
     m.kind = t.text(r, ck);
     if (m.kind != "grid" && m.kind != "endo" && m.kind != "epi")
       throw Error(path.string() + ": row " + std::to_string(r + 1) +

@@ -5,7 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -40,6 +42,21 @@ T field(const json& j, const char* key, const std::string& where, T fallback, bo
   }
 }
 
+// A whole number: JSON has one number type, and converting a double out of int's range is
+// undefined, so the range is checked on the double before it becomes an int.
+int wholeNumberField(const json& j, const char* key, const std::string& where, int fallback)
+{
+  if (!j.contains(key))
+    return fallback;
+  const json& v = j.at(key);
+  if (!v.is_number())
+    throw Error(where + ": field \"" + key + "\" has the wrong type");
+  const double d = v.get<double>();
+  if (d != std::floor(d) || d < std::numeric_limits<int>::min() || d > std::numeric_limits<int>::max())
+    throw Error(where + ": field \"" + key + "\" must be a whole number, found " + v.dump());
+  return static_cast<int>(d);
+}
+
 } // namespace
 
 StudyManifest readStudyManifest(const fs::path& pathIn)
@@ -64,7 +81,7 @@ StudyManifest readStudyManifest(const fs::path& pathIn)
     throw Error(where + ": field \"format\" is " + j["format"].dump() + ", expected \"tagmesh-study\"");
   StudyManifest s;
   s.rrInterval = field<double>(j, "rr_interval_ms", where, 0.0, false);
-  s.endDiastolicFrame = field<int>(j, "end_diastolic_frame", where, 0, false);
+  s.endDiastolicFrame = wholeNumberField(j, "end_diastolic_frame", where, 0);
   if (!j.contains("slices") || !j["slices"].is_array() || j["slices"].empty())
     throw Error(where + ": field \"slices\" must be a non-empty array");
   const fs::path dir = path.parent_path();
@@ -84,7 +101,7 @@ StudyManifest readStudyManifest(const fs::path& pathIn)
       throw Error(w + ": file " + (dir / sl.file).string() + " does not exist");
     if (!sl.dicom.empty() && !fs::is_directory(dir / sl.dicom, ec))
       throw Error(w + ": DICOM folder " + (dir / sl.dicom).string() + " does not exist");
-    sl.frames = field<int>(js, "frames", w, 0, false);
+    sl.frames = wholeNumberField(js, "frames", w, 0);
     sl.triggerTimes = field<std::vector<double>>(js, "trigger_times_ms", w, {}, false);
     sl.tagSpacing = field<double>(js, "tag_spacing_mm", w, 0.0, false);
     sl.tagAngles = field<std::vector<double>>(js, "tag_angles_deg", w, {}, false);

@@ -52,6 +52,9 @@ TEST(CsvTable, ErrorsNameFileRowAndColumn)
   EXPECT_NE(errorOf([&] { readContours(p); }).find("expected endo or epi"), std::string::npos);
   std::ofstream(p) << "slice,frame,label,index,x,y,z\nSA01,0,endo,0,1,2\n";
   EXPECT_NE(errorOf([&] { readContours(p); }).find("expected 7 columns"), std::string::npos);
+  // A frame beyond int's range is refused, not wrapped to another frame (2^32 would read as 0).
+  std::ofstream(p) << "slice,frame,label,index,x,y,z\nSA01,4294967296,endo,0,1,2,3\n";
+  EXPECT_NE(errorOf([&] { readContours(p); }).find("column 'frame': 4294967296 is out of range"), std::string::npos);
   EXPECT_NE(errorOf([&] { readContours(temp("missing.csv")); }).find("no such table"), std::string::npos);
   std::ofstream(p) << "";
   EXPECT_NE(errorOf([&] { readContours(p); }).find("empty table"), std::string::npos);
@@ -109,6 +112,21 @@ TEST(StudyManifest, RoundTripAndFieldErrors)
   EXPECT_NE(e.find("none.nii"), std::string::npos) << e;
   std::ofstream(dir / "study.json") << R"({"slices":[{"name":"SA01","role":"XX","file":"nifti/SA01.nii.gz"}]})";
   EXPECT_NE(errorOf([&] { readStudyManifest(dir); }).find("role must be"), std::string::npos);
+  // Frame numbers must be whole numbers within int's range (a fuzzer found 1e300 reaching an
+  // undefined double-to-int conversion).
+  for (const char* bad : {R"("frames":1e300)", R"("frames":2.5)", R"("frames":"2")"}) {
+    std::ofstream(dir / "study.json")
+        << R"({"slices":[{"name":"SA01","role":"SA","file":"nifti/SA01.nii.gz",)" << bad << "}]}";
+    const std::string f = errorOf([&] { readStudyManifest(dir); });
+    EXPECT_NE(f.find("\"frames\""), std::string::npos) << bad << ": " << f;
+  }
+  std::ofstream(dir / "study.json")
+      << R"({"end_diastolic_frame":-1e30,"slices":[{"name":"SA01","role":"SA","file":"nifti/SA01.nii.gz"}]})";
+  EXPECT_NE(errorOf([&] { readStudyManifest(dir); }).find("must be a whole number"), std::string::npos);
+  std::ofstream(dir / "study.json")
+      << R"({"end_diastolic_frame":3.0,"slices":[{"name":"SA01","role":"SA","file":"nifti/SA01.nii.gz","frames":4}]})";
+  EXPECT_EQ(readStudyManifest(dir).endDiastolicFrame, 3);
+  EXPECT_EQ(readStudyManifest(dir).slices[0].frames, 4);
   std::ofstream(dir / "study.json") << "{ not json";
   EXPECT_NE(errorOf([&] { readStudyManifest(dir); }).find("not valid JSON"), std::string::npos);
 }

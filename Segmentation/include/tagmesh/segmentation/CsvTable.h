@@ -28,6 +28,8 @@ public:
   /// Parses a finite number; throws Error naming file, line and column otherwise.
   double number(std::size_t row, std::size_t col) const;
   long integer(std::size_t row, std::size_t col) const;
+  /// An integer that fits an int (frames, indices): larger values are refused, not wrapped.
+  int smallInteger(std::size_t row, std::size_t col) const;
 
   void addRow(std::vector<std::string> row);
   const std::string& source() const { return source_; }
