@@ -63,7 +63,7 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
   struct Args {
     std::string study, contours, mapping, model, out, truth;
     int frame = -1;
-    bool keepModelMesh = false, noSliding = false, noBaseLimit = false, noFem = false, json = false;
+    bool keepModelMesh = false, noSliding = false, noBaseLimit = false, noApicalRings = false, noFem = false, json = false;
     FitRequest request;
   };
   auto a = std::make_shared<Args>();
@@ -95,6 +95,15 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
                   "Weight of a contour point relative to a landmark's")
       ->check(CLI::Range(1e-4, 1.0))
       ->capture_default_str();
+  cmd->add_flag("--no-apical-rings", a->noApicalRings,
+                "Attract only to the slices' contours, not to rings through the LA curves beyond the last SA slice");
+  cmd->add_option("--ring-spacing", a->request.rings.spacing, "Apical rings: mm between their levels")
+      ->check(CLI::Range(1.0, 50.0))
+      ->capture_default_str();
+  cmd->add_option("--ring-tolerance", a->request.ringTolerance,
+                  "Apical rings: mm within which a cut point is not pulled towards them")
+      ->check(CLI::Range(0.0, 3.0))
+      ->capture_default_str();
   cmd->add_flag("--no-base-limit", a->noBaseLimit,
                 "Let the fit extend beyond the base plane given by the LA contours' ends");
   cmd->add_option("--cell-size", a->request.tets.cellSize, "FEM mesh: largest tetrahedron circumradius, mm")
@@ -123,6 +132,7 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
       r.frame = a->frame;
     r.remeshModel = !a->keepModelMesh;
     r.baseLimit = !a->noBaseLimit;
+    r.apicalRings = !a->noApicalRings;
     r.fit.slide = !a->noSliding;
     r.fem = !a->noFem;
     ProgressBar bar(global.quiet);

@@ -275,7 +275,17 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
       base = basePlaneThrough(ends, lm.imageFrame.axis, emb.image);
   }
   const std::vector<PlaneContours> planeContours = toPlaneContours(slices);
-  const SurfaceFit fit = fitSurface(model, emb.model, emb.image, r.fit, base, planeContours);
+  // Contour attraction pulls towards the slices' contours and, beyond the last SA slice, the
+  // apical rings through the LA curves (estimates: trusted to within their tolerance).
+  std::vector<PlaneContours> attractPlanes = planeContours;
+  if (r.apicalRings) {
+    for (PlaneContours& ring : toPlaneContours(apicalRings(slices, lm.imageFrame, r.rings))) {
+      ring.tolerance = r.ringTolerance;
+      attractPlanes.push_back(std::move(ring));
+    }
+  }
+  summary["apical_rings"] = attractPlanes.size() - planeContours.size();
+  const SurfaceFit fit = fitSurface(model, emb.model, emb.image, r.fit, base, attractPlanes);
   summary["base_limited_vertices"] = fit.baseLimitedVertices;
   summary["contour_points"] = fit.contourPoints;
   summary["landmark_slide_mm"] = fit.meanSlide;

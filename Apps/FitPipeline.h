@@ -6,6 +6,7 @@
 // summary (stage times, residuals, quality, and the distance to a true surface when known).
 #include "tagmesh/deformation/SurfaceFit.h"
 #include "tagmesh/deformation/TetMeshing.h"
+#include "tagmesh/landmarks/ApicalRings.h"
 #include "tagmesh/landmarks/ExternalContours.h"
 #include "tagmesh/landmarks/LandmarkPairing.h"
 #include "tagmesh/segmentation/OutputStage.h"
@@ -40,6 +41,11 @@ struct FitRequest {
   /// Keep the fit below the image's base plane (the long-axis contours' ends; only with
   /// long-axis contours, since without them the base is merely the most basal slice).
   bool baseLimit = true;
+  /// Contour attraction also pulls towards apical rings between the last SA slice and the
+  /// apex (with long-axis contours), trusted to within ringTolerance mm.
+  bool apicalRings = true;
+  ApicalRingOptions rings;
+  double ringTolerance = 0.5;
   bool fem = true;                ///< tetrahedra, .vtu, .feb and the markers embedded in them
   TetMeshOptions tets;
 };

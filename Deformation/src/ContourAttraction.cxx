@@ -92,8 +92,10 @@ ContourPairs pairCuts(const TriangleMesh& surface, const std::vector<PlaneContou
         double bary[3] = {0, 0, 0};
         bary[e] = 1 - t;
         bary[(e + 1) % 3] = t;
+        if (n.distance <= s.tolerance)
+          continue;
         points.push_back(SurfacePoint::inTriangle(static_cast<int>(f), bary[1], bary[2]));
-        targets.push_back(n.point);
+        targets.push_back(n.point + s.tolerance / n.distance * (p - n.point));
         distances.push_back(n.distance);
       }
   }

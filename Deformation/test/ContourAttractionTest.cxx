@@ -167,3 +167,22 @@ TEST(ContourAttraction, FitFollowsTheContoursBetweenLandmarks)
   };
   EXPECT_LT(offFlutes(with.fitted), 0.2 * offFlutes(without.fitted)); // measured 0.47 -> 0.018 mm
 }
+
+TEST(ContourAttraction, AnEstimatedContourPullsOnlyToWithinItsTolerance)
+{
+  // The epicardial circle 0.5 mm outside the cut: with a tolerance of 0.3 mm each target lies
+  // 0.3 mm from the circle towards its cut point; with 0.6 mm nothing is pulled.
+  const double h = 2.0, epi = std::sqrt(10.5 * 10.5 - h * h);
+  PlaneContours s = slice(h, {}, circle(epi, h, 720));
+  const ContourPairs exact = contourPairs(kSphere, {s});
+  s.tolerance = 0.3;
+  const ContourPairs p = contourPairs(kSphere, {s});
+  ASSERT_EQ(p.points.size(), exact.points.size());
+  const Eigen::MatrixX3d at = surfacePointPositions(p.points, kSphere);
+  for (Eigen::Index k = 0; k < at.rows(); ++k) {
+    EXPECT_NEAR((p.targets.row(k) - exact.targets.row(k)).norm(), 0.3, 1e-9);
+    EXPECT_NEAR((at.row(k) - p.targets.row(k)).norm(), exact.distances(k) - 0.3, 1e-9);
+  }
+  s.tolerance = 0.6;
+  EXPECT_TRUE(contourPairs(kSphere, {s}).points.empty());
+}

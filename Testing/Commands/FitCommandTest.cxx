@@ -199,6 +199,15 @@ TEST(FitCommand, TheOriginalMethodsModelFits)
   EXPECT_LT(mean, sp["distance_to_truth_mm"]["mean"].get<double>() - 0.05);
   EXPECT_LT(hausdorff, sp["distance_to_truth_mm"]["hausdorff"].get<double>());
   EXPECT_LT(s["contour_distance_mm"]["mean"].get<double>(), 0.5 * sp["contour_distance_mm"]["mean"].get<double>());
+  // Beyond the last SA slice this model's cavity is narrower than the subject's: the apical
+  // rings through the LA curves widen it (measured mean 0.197 mm against 0.235 mm without).
+  EXPECT_GT(s["apical_rings"].get<int>(), 0);
+  const fs::path noRings = test::tempDir("fit-paper-model-no-rings");
+  const auto rr = test::runTagmesh(args + " --no-apical-rings -o " + noRings.string());
+  ASSERT_EQ(rr.exitCode, 0) << rr.err;
+  const auto sr = readJson(noRings / "summary.json");
+  EXPECT_EQ(sr["apical_rings"].get<int>(), 0);
+  EXPECT_LT(mean, sr["distance_to_truth_mm"]["mean"].get<double>() - 0.02);
 }
 
 TEST(FitCommand, ContoursFromAnotherToolWithAMapping)

@@ -19,6 +19,9 @@ struct PlaneContours {
   Plane plane;                 ///< unit normal, either sign
   Eigen::MatrixX3d endo, epi;  ///< empty when absent
   bool closed = true;          ///< short-axis: closed loops; long-axis: open curves
+  /// mm: an estimated contour (not an image's) is trusted to within this: cut points nearer
+  /// are not pulled, farther ones only to this distance.
+  double tolerance = 0;
 };
 
 struct ContourAttractionOptions {
