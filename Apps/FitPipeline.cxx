@@ -13,6 +13,7 @@
 #include "tagmesh/deformation/TetEmbedding.h"
 #include "tagmesh/deformation/ThinPlateSpline.h"
 #include "tagmesh/deformation/TriangleQuality.h"
+#include "tagmesh/deformation/ValenceThreeRemoval.h"
 #include "tagmesh/landmarks/ContradictingLandmarks.h"
 #include "tagmesh/landmarks/LandmarkPointSets.h"
 #include "tagmesh/landmarks/LVFrame.h"
@@ -232,9 +233,20 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
     model = isotropicRemesh(input, ro);
     writeTriangleMesh(model, stage.path("model_remeshed.vtp"));
   }
+  // Valence-3 vertices are caps that LSD would carry into the fit as spikes.
+  int valenceThree = 0;
+  if (r.remeshModel) {
+    ValenceThreeRemoval v3 = removeValenceThreeVertices(model);
+    valenceThree = v3.removed;
+    if (v3.removed) {
+      model = std::move(v3.mesh);
+      writeTriangleMesh(model, stage.path(remeshed ? "model_remeshed.vtp" : "model_cleaned.vtp"));
+    }
+  }
   seconds["model"] = since(t);
   summary["model"] = {{"file", std::filesystem::absolute(r.model).string()}, {"vertices", input.V.rows()},
-                      {"quality", qualityJson(input)}, {"remeshed", remeshed}, {"fitted_vertices", model.V.rows()}};
+                      {"quality", qualityJson(input)}, {"remeshed", remeshed}, {"valence3_removed", valenceThree},
+                      {"fitted_vertices", model.V.rows()}};
 
   // Landmarks.
   report(0.7, "landmarks");

@@ -179,6 +179,9 @@ TEST(FitCommand, TheOriginalMethodsModelFits)
                hausdorff = s["distance_to_truth_mm"]["hausdorff"].get<double>(),
                quality = s["quality"]["mean"].get<double>();
   EXPECT_GT(s["base_limited_vertices"].get<int>(), 0);
+  // Its one valence-3 vertex, a spike 2.9 mm off its neighbours' plane, is taken out.
+  EXPECT_EQ(s["model"]["valence3_removed"].get<int>(), 1);
+  EXPECT_EQ(s["model"]["fitted_vertices"].get<int>(), s["model"]["vertices"].get<int>() - 1);
   EXPECT_LT(mean, s["tps"]["distance_to_truth_mm"]["mean"].get<double>());
   EXPECT_LT(hausdorff, s["tps"]["distance_to_truth_mm"]["hausdorff"].get<double>());
   EXPECT_GE(quality, 0.9);
