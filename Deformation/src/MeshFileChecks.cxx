@@ -220,19 +220,21 @@ void checkLegacyVtkComplete(const fs::path& path)
     if (w.empty())
       continue;
     const std::string kw = upper(w[0]);
+    // VTK's reader reads words, not lines: anything more on a section's line would be taken
+    // as its data (and a cell list read that way crashes it), so each line has its words only.
     if (kw == "DATASET") {
-      if (w.size() < 2 || upper(w[1]) != "POLYDATA")
+      if (w.size() != 2 || upper(w[1]) != "POLYDATA")
         throw Error(path.string() + ": legacy VTK dataset is not POLYDATA");
       continue;
     }
     if (kw == "POINTS") {
-      if (w.size() < 3)
-        throw Error(path.string() + ": malformed POINTS line");
+      if (w.size() != 3)
+        throw Error(path.string() + ": malformed POINTS line (expected POINTS n type)");
       points = count(w[1], path, "point");
       c.values(3 * points, typeSize(w[2]), "POINTS");
     } else if (kw == "VERTICES" || kw == "LINES" || kw == "POLYGONS" || kw == "TRIANGLE_STRIPS") {
-      if (w.size() < 3 || points < 0)
-        throw Error(path.string() + ": malformed " + kw + " line (or cells before POINTS)");
+      if (w.size() != 3 || points < 0)
+        throw Error(path.string() + ": malformed " + kw + " line (expected " + kw + " n size, after POINTS)");
       const long long a = count(w[1], path, kw), b = count(w[2], path, kw);
       const std::size_t save = c.pos;
       std::string next;
@@ -240,9 +242,13 @@ void checkLegacyVtkComplete(const fs::path& path)
       if (c.line(next) && upper(words(next).empty() ? "" : words(next)[0]) == "OFFSETS") { // VTK 5.1 layout
         if (a < 1)
           throw Error(path.string() + ": " + kw + ": no offsets");
+        if (words(next).size() != 2)
+          throw Error(path.string() + ": " + kw + ": malformed OFFSETS line (expected OFFSETS type)");
         c.values(a, typeSize(words(next).size() > 1 ? words(next)[1] : ""), kw + " offsets", &offsets);
         if (!c.line(next) || upper(words(next).empty() ? "" : words(next)[0]) != "CONNECTIVITY")
           throw Error(path.string() + ": truncated legacy VTK file (" + kw + " connectivity missing)");
+        if (words(next).size() != 2)
+          throw Error(path.string() + ": " + kw + ": malformed CONNECTIVITY line (expected CONNECTIVITY type)");
         c.values(b, typeSize(words(next).size() > 1 ? words(next)[1] : ""), kw + " connectivity", &conn);
         checkCells(path, kw, a - 1, offsets, conn, points);
       } else {

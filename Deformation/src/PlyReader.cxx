@@ -6,6 +6,7 @@
 #include <vtkPoints.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -206,8 +207,13 @@ vtkSmartPointer<vtkPolyData> readPly(const std::filesystem::path& path)
                       std::to_string(n) + " is not a count");
         for (long long j = 0; j < static_cast<long long>(n); ++j) {
           const double id = src.next(p.type);
-          if (e.name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index"))
-            ids.push_back(static_cast<long long>(id));
+          if (e.name != "face" || (p.name != "vertex_indices" && p.name != "vertex_index"))
+            continue;
+          // A float list type can hold anything: only whole numbers a long long holds are ids.
+          if (!(std::abs(id) < 9e15) || id != std::floor(id))
+            throw Error(path.string() + ": PLY face " + std::to_string(k) + ": vertex index " + std::to_string(id) +
+                        " is not a whole number");
+          ids.push_back(static_cast<long long>(id));
         }
       }
       if (e.name == "vertex")
