@@ -244,12 +244,12 @@ void checkLegacyVtkComplete(const fs::path& path)
           throw Error(path.string() + ": " + kw + ": no offsets");
         if (words(next).size() != 2)
           throw Error(path.string() + ": " + kw + ": malformed OFFSETS line (expected OFFSETS type)");
-        c.values(a, typeSize(words(next).size() > 1 ? words(next)[1] : ""), kw + " offsets", &offsets);
+        c.values(a, typeSize(words(next)[1]), kw + " offsets", &offsets);
         if (!c.line(next) || upper(words(next).empty() ? "" : words(next)[0]) != "CONNECTIVITY")
           throw Error(path.string() + ": truncated legacy VTK file (" + kw + " connectivity missing)");
         if (words(next).size() != 2)
           throw Error(path.string() + ": " + kw + ": malformed CONNECTIVITY line (expected CONNECTIVITY type)");
-        c.values(b, typeSize(words(next).size() > 1 ? words(next)[1] : ""), kw + " connectivity", &conn);
+        c.values(b, typeSize(words(next)[1]), kw + " connectivity", &conn);
         checkCells(path, kw, a - 1, offsets, conn, points);
       } else {
         c.pos = save;

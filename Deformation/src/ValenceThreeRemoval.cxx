@@ -69,18 +69,19 @@ ValenceThreeRemoval removeValenceThreeVertices(const TriangleMesh& mesh)
     }
   }
   // Compact: keep the used vertices in their order.
-  std::vector<int> index(static_cast<std::size_t>(mesh.V.rows()), -1);
-  int used = 0, kept = 0;
+  std::vector<char> inUse(static_cast<std::size_t>(mesh.V.rows()), 0);
+  int kept = 0;
   for (std::size_t f = 0; f < faces.size(); ++f)
     if (alive[f]) {
       ++kept;
       for (int v : faces[f])
-        if (index[v] < 0)
-          index[v] = 0;
+        inUse[v] = 1;
     }
-  for (int& i : index)
-    if (i == 0)
-      i = used++;
+  std::vector<int> index(inUse.size(), -1);
+  int used = 0;
+  for (std::size_t v = 0; v < inUse.size(); ++v)
+    if (inUse[v])
+      index[v] = used++;
   ValenceThreeRemoval out;
   out.removed = removed;
   out.mesh.V.resize(used, 3);
