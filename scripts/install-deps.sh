@@ -12,7 +12,7 @@ PACKAGES=(
   libcgal-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libexpat1-dev
-  xvfb xauth time chromium
+  xvfb xauth libgl1-mesa-dri time chromium
   clang libclang-rt-14-dev llvm
 )
 

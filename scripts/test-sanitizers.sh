@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # The checking build (CI runs it after the README's test command): clang with AddressSanitizer,
 # UndefinedBehaviorSanitizer and libFuzzer coverage, in build-asan/.
-#  1. the whole unit and integration suite under an X server, every sanitizer finding fatal;
-#     leak checking off in this pass (Mesa's GL driver, loaded and unloaded by VTK's off-screen
-#     rendering, leaves allocations LeakSanitizer cannot attribute);
-#  2. the same suite without a display (nothing renders) with leak checking on;
-#  3. the fuzz targets (ctest label `fuzz`), a fixed number of runs from fixed seeds each.
+#  1. the unit and integration suite under an X server, every sanitizer finding fatal, leak
+#     checking on. Mesa's GL driver is preloaded so that it stays resident: VTK's off-screen
+#     rendering loads and unloads it, and LeakSanitizer cannot attribute (or suppress) what an
+#     unloaded library still held. Four long end-to-end tests are left out of this pass: each
+#     repeats, at a size ASan makes take minutes, code paths other tests run (docs/reliability.md).
+#  2. the fuzz targets (ctest label `fuzz`), a fixed number of runs from fixed seeds each.
 # Usage: bash scripts/test-sanitizers.sh [--no-fuzz]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,10 +15,17 @@ CC=clang CXX=clang++ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWit
   -DTAGMESH_SANITIZE=address,undefined -DTAGMESH_BUILD_FUZZERS=ON -DTAGMESH_BUILD_BENCHMARKS=OFF \
   -DTAGMESH_TEST_TIMEOUT=1500 >/dev/null
 cmake --build build-asan
+gl_driver=$(ls /usr/lib/*/dri/swrast_dri.so 2>/dev/null | head -n 1 || true)
+if [ -z "$gl_driver" ]; then
+  echo "test-sanitizers: Mesa's swrast_dri.so not found (package libgl1-mesa-dri)" >&2
+  exit 1
+fi
+long='^(ExampleData\.IsWhatThePhantomProducesForItsRecordedOptions|FitCommand\.TwiceGivesByteIdenticalOutputs'
+long+='|Interrupt\.KilledFitLeavesNoPartialFiles|BuildModel\.DenseStackGivesAClosedAccurateWellShapedModel)$'
 cd build-asan
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1 xvfb-run -a ctest --output-on-failure -j2 -LE fuzz
-env -u DISPLAY ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j2 -LE 'fuzz|display'
+LD_PRELOAD="$gl_driver" ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 \
+  xvfb-run -a ctest --output-on-failure -j2 -LE fuzz -E "$long"
 if [ "${1:-}" != "--no-fuzz" ]; then
   ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j2 -L fuzz
 fi
