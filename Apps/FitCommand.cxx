@@ -104,6 +104,10 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
                   "Apical rings: mm within which a cut point is not pulled towards them")
       ->check(CLI::Range(0.0, 3.0))
       ->capture_default_str();
+  cmd->add_option("--epi-tip-cut", a->request.epiTipCut,
+                  "mm of each LA epicardial curve's apical tip left out of contour attraction (0: none)")
+      ->check(CLI::Range(0.0, 20.0))
+      ->capture_default_str();
   cmd->add_flag("--no-base-limit", a->noBaseLimit,
                 "Let the fit extend beyond the base plane given by the LA contours' ends");
   cmd->add_option("--cell-size", a->request.tets.cellSize, "FEM mesh: largest tetrahedron circumradius, mm")

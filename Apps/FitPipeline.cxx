@@ -289,14 +289,18 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   const std::vector<PlaneContours> planeContours = toPlaneContours(slices);
   // Contour attraction pulls towards the slices' contours and, beyond the last SA slice, the
   // apical rings through the LA curves (estimates: trusted to within their tolerance).
-  std::vector<PlaneContours> attractPlanes = planeContours;
+  // Attraction leaves the LA epicardial tips out: they lie beyond the apex, as the LA apex
+  // landmarks do.
+  std::vector<PlaneContours> attractPlanes = withoutEpicardialTips(planeContours, lm.imageFrame.axis, r.epiTipCut);
+  int rings = 0;
   if (r.apicalRings) {
     for (PlaneContours& ring : toPlaneContours(apicalRings(slices, lm.imageFrame, r.rings))) {
       ring.tolerance = r.ringTolerance;
       attractPlanes.push_back(std::move(ring));
+      ++rings;
     }
   }
-  summary["apical_rings"] = attractPlanes.size() - planeContours.size();
+  summary["apical_rings"] = rings;
   const SurfaceFit fit = fitSurface(model, emb.model, emb.image, r.fit, base, attractPlanes);
   summary["base_limited_vertices"] = fit.baseLimitedVertices;
   summary["contour_points"] = fit.contourPoints;

@@ -46,6 +46,8 @@ struct FitRequest {
   bool apicalRings = true;
   ApicalRingOptions rings;
   double ringTolerance = 0.5;
+  /// mm of each LA epicardial curve's apical tip left out of contour attraction (0: none).
+  double epiTipCut = 3.0;
   bool fem = true;                ///< tetrahedra, .vtu, .feb and the markers embedded in them
   TetMeshOptions tets;
 };

@@ -78,7 +78,8 @@ ContourPairs pairCuts(const TriangleMesh& surface, const std::vector<PlaneContou
           walls[1] = nearestOnCurve(p, s.epi, s.closed);
         const int w = walls[0].distance <= walls[1].distance ? 0 : 1;
         const Nearest& n = walls[w];
-        if (!std::isfinite(n.distance) || n.atEnd || n.distance > limit || n.distance > ambiguity * walls[1 - w].distance)
+        if (!std::isfinite(n.distance) || n.atEnd || n.distance > limit || n.distance > ambiguity * walls[1 - w].distance ||
+            (w == 0 && !s.endoIsTarget))
           continue;
         // The triangle must cross the plane along the contour, not across it (within 80
         // degrees): where an LA plane grazes the base cap near a curve's end, the cap's
@@ -131,6 +132,35 @@ ContourDistance contourDistance(const TriangleMesh& surface, const std::vector<P
     d.max = p.distances.maxCoeff();
   }
   return d;
+}
+
+std::vector<PlaneContours> withoutEpicardialTips(const std::vector<PlaneContours>& contours,
+                                                 const Eigen::Vector3d& axis, double mm)
+{
+  if (!(std::isfinite(mm) && mm >= 0) || !axis.allFinite() || !(axis.norm() > 0))
+    throw Error("contour attraction: the epicardial tip cut needs mm >= 0 and a finite, non-zero axis");
+  const Eigen::Vector3d a = axis.normalized();
+  std::vector<PlaneContours> out;
+  for (const PlaneContours& c : contours) {
+    if (c.closed || mm == 0 || c.epi.rows() == 0) {
+      out.push_back(c);
+      continue;
+    }
+    const Eigen::VectorXd z = c.epi * a;
+    Eigen::Index tip = 0;
+    z.minCoeff(&tip);
+    std::vector<Eigen::Index> before, after;
+    for (Eigen::Index i = 0; i < c.epi.rows(); ++i)
+      if (z(i) >= z(tip) + mm)
+        (i < tip ? before : after).push_back(i);
+    PlaneContours first = c, second = c;
+    first.epi = c.epi(before, Eigen::all);
+    second.epi = c.epi(after, Eigen::all);
+    second.endoIsTarget = false;
+    out.push_back(std::move(first));
+    out.push_back(std::move(second));
+  }
+  return out;
 }
 
 } // namespace tagmesh

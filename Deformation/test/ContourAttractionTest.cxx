@@ -186,3 +186,49 @@ TEST(ContourAttraction, AnEstimatedContourPullsOnlyToWithinItsTolerance)
   s.tolerance = 0.6;
   EXPECT_TRUE(contourPairs(kSphere, {s}).points.empty());
 }
+
+TEST(ContourAttraction, WithoutEpicardialTipsLeavesTheTipOutOnly)
+{
+  // A long-axis slice x = 0 through the sphere: open curves round its bottom (the apex, axis
+  // +z), the epicardial one 0.5 mm outside the cut. Cut points within 3 mm (along z) of the
+  // epicardial tip are no longer paired; every other pair stays as it was.
+  auto arc = [](double r) {
+    Eigen::MatrixX3d C(361, 3);
+    for (int k = 0; k <= 360; ++k) {
+      const double t = (-100.0 + 200.0 * k / 360.0) * M_PI / 180;
+      C.row(k) << 0, r * std::sin(t), -r * std::cos(t);
+    }
+    return C;
+  };
+  PlaneContours la;
+  la.slice = "LA";
+  la.plane.normal = Eigen::Vector3d::UnitX();
+  la.endo = arc(3.0);
+  la.epi = arc(10.5);
+  la.closed = false;
+  const PlaneContours sa = slice(2.0, circle(3.0, 2.0, 360), circle(10.5, 2.0, 360));
+  const std::vector<PlaneContours> cut = withoutEpicardialTips({la, sa}, Eigen::Vector3d::UnitZ(), 3.0);
+  ASSERT_EQ(cut.size(), 3u);
+  EXPECT_TRUE(cut[0].endoIsTarget);
+  EXPECT_FALSE(cut[1].endoIsTarget);
+  EXPECT_EQ(cut[1].endo.rows(), la.endo.rows()); // still there to tell the walls apart
+  for (int h = 0; h < 2; ++h)
+    EXPECT_GE(cut[h].epi.col(2).minCoeff(), -10.5 + 3.0);
+  EXPECT_EQ(cut[2].epi.rows(), sa.epi.rows()); // closed contours as they were
+  EXPECT_EQ(withoutEpicardialTips({la}, Eigen::Vector3d::UnitZ(), 0.0).size(), 1u);
+  EXPECT_THROW(withoutEpicardialTips({la}, Eigen::Vector3d::Zero(), 3.0), Error);
+  EXPECT_THROW(withoutEpicardialTips({la}, Eigen::Vector3d::UnitZ(), -1.0), Error);
+
+  const ContourPairs all = contourPairs(kSphere, {la}), kept = contourPairs(kSphere, {cut[0], cut[1]});
+  const Eigen::MatrixX3d a = surfacePointPositions(all.points, kSphere), b = surfacePointPositions(kept.points, kSphere);
+  // The curve now ends at z = -7.5, where the sphere's cut (radius 10) lies at this z.
+  const double edge = -10.0 * 7.5 / 10.5;
+  int tipPairs = 0, nearEdge = 0, otherPairs = 0;
+  for (Eigen::Index k = 0; k < a.rows(); ++k)
+    (a(k, 2) < edge - 0.3 ? tipPairs : a(k, 2) <= edge + 0.3 ? nearEdge : otherPairs) += 1;
+  EXPECT_GT(tipPairs, 5);
+  for (Eigen::Index k = 0; k < b.rows(); ++k)
+    EXPECT_GE(b(k, 2), edge - 0.3);
+  EXPECT_GE(static_cast<int>(b.rows()), otherPairs);
+  EXPECT_LE(static_cast<int>(b.rows()), otherPairs + nearEdge);
+}

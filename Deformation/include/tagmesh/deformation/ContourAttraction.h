@@ -22,6 +22,9 @@ struct PlaneContours {
   /// mm: an estimated contour (not an image's) is trusted to within this: cut points nearer
   /// are not pulled, farther ones only to this distance.
   double tolerance = 0;
+  /// false: the endocardial curve only decides which wall a cut point is nearer, and
+  /// endocardial cut points are not paired (withoutEpicardialTips' second half).
+  bool endoIsTarget = true;
 };
 
 struct ContourAttractionOptions {
@@ -50,6 +53,16 @@ struct ContourPairs {
 /// a plane without a unit normal.
 ContourPairs contourPairs(const TriangleMesh& surface, const std::vector<PlaneContours>& contours,
                           const ContourAttractionOptions& options = {});
+
+/// The contours with the last `mm` (along `axis`, apex to base) of each open epicardial curve
+/// left out of the attraction. The epicardial tip of a long-axis segmentation lies beyond the
+/// true apex (1.4 mm on ExampleData) and attraction to it carried the fit's apex as far; the
+/// endocardial tip is kept. Each long-axis slice becomes two: the epicardial curve before the
+/// tip with the endocardial curve, and the one after it with the endocardial curve only to
+/// tell the walls apart. Closed contours, and all when mm is 0, are returned as they are.
+/// Throws Error for a negative or non-finite mm or a zero axis.
+std::vector<PlaneContours> withoutEpicardialTips(const std::vector<PlaneContours>& contours,
+                                                 const Eigen::Vector3d& axis, double mm);
 
 /// How far the surface's cuts lie from the contours: every cut point paired as above but
 /// without the distance limit (mean and max, mm; zeros when nothing is cut).
