@@ -139,10 +139,12 @@ std::vector<PlaneContours> withoutEpicardialTips(const std::vector<PlaneContours
 {
   if (!(std::isfinite(mm) && mm >= 0) || !axis.allFinite() || !(axis.norm() > 0))
     throw Error("contour attraction: the epicardial tip cut needs mm >= 0 and a finite, non-zero axis");
+  if (mm == 0)
+    return contours;
   const Eigen::Vector3d a = axis.normalized();
   std::vector<PlaneContours> out;
   for (const PlaneContours& c : contours) {
-    if (c.closed || mm == 0 || c.epi.rows() == 0) {
+    if (c.closed || c.epi.rows() == 0) {
       out.push_back(c);
       continue;
     }

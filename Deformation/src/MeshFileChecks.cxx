@@ -239,17 +239,18 @@ void checkLegacyVtkComplete(const fs::path& path)
       const std::size_t save = c.pos;
       std::string next;
       std::vector<long long> offsets, conn;
-      if (c.line(next) && upper(words(next).empty() ? "" : words(next)[0]) == "OFFSETS") { // VTK 5.1 layout
+      std::vector<std::string> nw;
+      if (c.line(next) && !(nw = words(next)).empty() && upper(nw[0]) == "OFFSETS") { // VTK 5.1 layout
         if (a < 1)
           throw Error(path.string() + ": " + kw + ": no offsets");
-        if (words(next).size() != 2)
+        if (nw.size() != 2)
           throw Error(path.string() + ": " + kw + ": malformed OFFSETS line (expected OFFSETS type)");
-        c.values(a, typeSize(words(next)[1]), kw + " offsets", &offsets);
-        if (!c.line(next) || upper(words(next).empty() ? "" : words(next)[0]) != "CONNECTIVITY")
+        c.values(a, typeSize(nw[1]), kw + " offsets", &offsets);
+        if (!c.line(next) || (nw = words(next)).empty() || upper(nw[0]) != "CONNECTIVITY")
           throw Error(path.string() + ": truncated legacy VTK file (" + kw + " connectivity missing)");
-        if (words(next).size() != 2)
+        if (nw.size() != 2)
           throw Error(path.string() + ": " + kw + ": malformed CONNECTIVITY line (expected CONNECTIVITY type)");
-        c.values(b, typeSize(words(next)[1]), kw + " connectivity", &conn);
+        c.values(b, typeSize(nw[1]), kw + " connectivity", &conn);
         checkCells(path, kw, a - 1, offsets, conn, points);
       } else {
         c.pos = save;

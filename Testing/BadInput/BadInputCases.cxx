@@ -227,8 +227,6 @@ std::vector<Case> makeCases()
     legacyVtk(d / "m.vtk", kTetV, F);
   });
   add("mesh_index_out_of_range", lm, "m.vtk", [](auto d, auto) { legacyVtk(d / "m.vtk", kTetV, {{0, 1, 7}}); });
-  // More words on a section's line than its counts (found by the fuzzer: VTK 9.1 reads them as
-  // cell data and crashes).
   // A PLY face list of float type holding an index beyond any integer (found by the fuzzer:
   // the conversion was undefined).
   add("mesh_ply_float_index", "landmarks --contours {fx}/seg/contours.csv --model {case}/m.ply -o {out}",
@@ -237,6 +235,8 @@ std::vector<Case> makeCases()
                            "property float z\nelement face 4\nproperty list uchar float vertex_indices\nend_header\n"
                            "0 0 0\n30 0 0\n0 30 0\n0 0 30\n3 0 2 1\n3 0 1 5.5e49\n3 0 3 2\n3 1 2 3\n");
       });
+  // More words on a section's line than its counts (found by the fuzzer: VTK 9.1 reads them as
+  // cell data and crashes).
   add("mesh_words_after_counts", lm, "malformed POLYGONS line", [](auto d, auto) {
     write(d / "m.vtk", "# vtk DataFile Version 3.0\ntet\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n0 0 0\n30 0 0\n"
                        "0 30 0\n0 0 30\nPOLYGONS 4 16 vtk DataFile Version\n3 0 2 1\n3 0 3\n3\n3 0 3 2\n3 1 2 3\n");
