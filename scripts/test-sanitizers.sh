@@ -11,7 +11,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
+# Line tables are all a sanitizer report needs for its stack (file:line), and build faster.
+lines='-O2 -gline-tables-only -DNDEBUG'
 CC=clang CXX=clang++ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="$lines" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$lines" \
   -DTAGMESH_SANITIZE=address,undefined -DTAGMESH_BUILD_FUZZERS=ON -DTAGMESH_BUILD_BENCHMARKS=OFF \
   -DTAGMESH_TEST_TIMEOUT=1500 >/dev/null
 cmake --build build-asan

@@ -6,14 +6,14 @@
 # Longer runs: build-asan/Testing/Fuzz/Fuzz<name> -max_total_time=600 <corpus> <seeds>.
 set(TAGMESH_FUZZ_RUNS_SCALE 1 CACHE STRING "Multiplier of each fuzz target's number of runs under ctest")
 find_package(EXPAT REQUIRED)
-# name:seeds:runs (runs measured for about 60 s: executions per second in docs/reliability.md)
+# name:seeds:runs (about 50 s each in CI's sanitizer build; executions per second in docs/reliability.md)
 set(targets
-  StudyManifest:manifest:600000
-  ContourTable:contours:250000
-  LandmarkTable:landmarks:450000
-  ContourMapping:mapping:800000
-  MeshFrontDoor:mesh:150000
-  FemRoundTrip:fem:35000)
+  StudyManifest:manifest:300000
+  ContourTable:contours:125000
+  LandmarkTable:landmarks:225000
+  ContourMapping:mapping:400000
+  MeshFrontDoor:mesh:75000
+  FemRoundTrip:fem:17500)
 foreach(t IN LISTS targets)
   string(REPLACE ":" ";" parts ${t})
   list(GET parts 0 name)
