@@ -1,6 +1,7 @@
 #include "tagmesh/deformation/TetMeshing.h"
 
 #include "tagmesh/deformation/MeshMeasures.h"
+#include "tagmesh/deformation/TetComponents.h"
 #include "tagmesh/segmentation/Error.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -84,7 +85,7 @@ TetMesh tetrahedralize(const TriangleMesh& surface, const TetMeshOptions& o)
   out.T.resize(static_cast<Eigen::Index>(tets.size()), 4);
   for (std::size_t i = 0; i < tets.size(); ++i)
     out.T.row(static_cast<Eigen::Index>(i)) = tets[i].transpose();
-  return out;
+  return largestTetComponent(out); // stray tetrahedra apart from the body are no part of it
 }
 
 } // namespace tagmesh

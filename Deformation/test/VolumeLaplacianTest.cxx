@@ -4,6 +4,7 @@
 #include "tagmesh/deformation/BoxTetMesh.h"
 #include "tagmesh/deformation/MeshIO.h"
 #include "tagmesh/deformation/SlabComparison.h"
+#include "tagmesh/deformation/TetComponents.h"
 #include "tagmesh/deformation/TetMeshing.h"
 #include "tagmesh/deformation/VolumeLaplacianDeformation.h"
 #include "tagmesh/deformation/FemExport.h"
@@ -211,4 +212,26 @@ TEST(VolumeLaplacianFilter, MatchesTheSolverAndReusesItsFactorisation)
   f->GlobalWarningDisplayOff(); // the error is expected; keep the log clean
   EXPECT_EQ(f->GetExecutive()->Update(), 0);
   f->GlobalWarningDisplayOn();
+}
+
+TEST(TetComponents, TheLargestFaceConnectedBodyIsKeptWithItsNodesOnly)
+{
+  // Two boxes of 3x2x2 and 1x1x1 cells side by side, 1 mm apart (no shared face): the larger
+  // one is kept, node for node, and the smaller one's tetrahedra and nodes are gone.
+  const TetMesh big = boxTetMesh({3, 2, 2}, {3, 2, 2}), small = boxTetMesh({1, 1, 1}, {1, 1, 1});
+  TetMesh both;
+  both.V.resize(small.V.rows() + big.V.rows(), 3);
+  both.V.topRows(small.V.rows()) = small.V.rowwise() + Eigen::RowVector3d(4, 0, 0);
+  both.V.bottomRows(big.V.rows()) = big.V;
+  both.T.resize(small.T.rows() + big.T.rows(), 4);
+  both.T.topRows(small.T.rows()) = small.T;
+  both.T.bottomRows(big.T.rows()) = big.T.array() + static_cast<int>(small.V.rows());
+  int dropped = -1;
+  const TetMesh kept = largestTetComponent(both, &dropped);
+  EXPECT_EQ(dropped, small.T.rows());
+  ASSERT_EQ(kept.V.rows(), big.V.rows());
+  ASSERT_EQ(kept.T.rows(), big.T.rows());
+  EXPECT_EQ((kept.V - big.V).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ((kept.T - big.T).cwiseAbs().maxCoeff(), 0);
+  EXPECT_EQ(largestTetComponent(big).T.rows(), big.T.rows()); // one body: unchanged
 }

@@ -134,7 +134,9 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
           ++tissue;
         if (r < 1.5 || (prior > 0 && std::abs(r - prior) > band))
           continue;
-        C[k][n] = G[k][n] / gScale + 0.5 * tissue * dr;
+        // Tissue crossed costs only beyond the edge's own width: counted from its first
+        // sample, it pulled the contour a quarter pixel into the blood pool on ExampleData.
+        C[k][n] = G[k][n] / gScale + 0.5 * std::max(0.0, tissue * dr - o.edgeWidthPx);
       }
     }
     endoPath = minimalPolarPath(C, maxJump, stepCost, closed);
@@ -147,6 +149,18 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
   const int t0 = hasPool ? tMin : static_cast<int>(1.5 / dr);
   // Two passes: the second pulls each ray's thickness towards the first pass's median
   // thickness (myocardium is about as thick all round), against weak edges of neighbours.
+  // Rays cross the wall at their own angle (steeply near the base ends of a long-axis
+  // slice), so the shape coupling compares the thickness across the wall: along the ray
+  // times the sine of the angle between ray and endocardium, whose direction is taken over
+  // three rays either side.
+  std::vector<double> across(K, 1.0);
+  if (hasPool)
+    for (int k = 0; k < K; ++k) {
+      const int a = closed ? (k + K - 3) % K : std::max(0, k - 3), b = closed ? (k + 3) % K : std::min(K - 1, k + 3);
+      const Eigen::Vector2d t = out.endo.points[b] - out.endo.points[a];
+      if (t.norm() > 0)
+        across[k] = std::max(0.3, std::abs(dirs[k].x() * t.y() - dirs[k].y() * t.x()) / t.norm());
+    }
   std::vector<int> wall;
   double typicalThickness = -1;
   for (int pass = 0; pass < 2; ++pass) {
@@ -166,14 +180,16 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
         const double g = std::abs(G[k][n]);
         double c = -(n < tailEnd ? 0.25 * g : g) / gScale;
         if (typicalThickness > 0) {
-          const double d = (t - typicalThickness) / typicalThickness;
+          const double d = (t * across[k] - typicalThickness) / typicalThickness;
           c += o.thicknessWeight * d * d;
         }
         C[k][t] = c;
       }
     }
     wall = minimalPolarPath(C, std::max(1, maxJump / 2), 4 * stepCost, closed);
-    std::vector<double> th(wall.begin(), wall.end());
+    std::vector<double> th(K);
+    for (int k = 0; k < K; ++k)
+      th[k] = wall[k] * across[k];
     typicalThickness = std::max(1.0, median(th));
   }
   std::vector<double> wallSamples;

@@ -173,3 +173,68 @@ TEST(ShortAxisBoundary, FindsTheWallOfAnAnalyticRing)
     EXPECT_NEAR(std::hypot(p.x() - 50.3, p.y() - 49.6), 22.0, 0.75);
   EXPECT_THROW(shortAxisBoundary(img, {-5, 48}, 1.0), Error);
 }
+
+TEST(ShortAxisBoundary, EndocardiumOfABlurredPoolIsUnbiased)
+{
+  // Pool r < 15 whose edge is blurred (sigma 1.5 px, as de-tagging leaves it), wall to r = 22,
+  // surroundings bright enough that the Otsu threshold lies above the edge's middle (as on
+  // ExampleData): the endocardium is the edge's middle, on average within 0.1 px of r = 15.
+  // Counting every tissue sample crossed (edgeWidthPx = 0) put it more than 0.15 px inside.
+  FloatImage img(100, 100);
+  for (int v = 0; v < 100; ++v)
+    for (int u = 0; u < 100; ++u) {
+      const double r = std::hypot(u - 50.3, v - 49.6);
+      const double pool = 0.5 * std::erfc((r - 15.0) / (1.5 * M_SQRT2));
+      img.at(u, v) = static_cast<float>(r < 22 ? 300 + 400 * pool : 450);
+    }
+  for (double width : {1.0, 0.0}) {
+    ShortAxisBoundaryOptions o;
+    o.edgeWidthPx = width;
+    const ShortAxisBoundary b = shortAxisBoundary(img, {51, 49}, 1.4, o);
+    ASSERT_FALSE(b.endo.empty());
+    double mean = 0;
+    for (const auto& p : b.endo.points)
+      mean += std::hypot(p.x() - 50.3, p.y() - 49.6) / static_cast<double>(b.endo.points.size());
+    if (width > 0)
+      EXPECT_NEAR(mean, 15.0, 0.1);
+    else
+      EXPECT_LT(mean, 14.85); // the bias this option removes
+  }
+}
+
+TEST(ShortAxisBoundary, WallThicknessIsTakenAcrossTheWallNotAlongTheRay)
+{
+  // A long-axis-like U: cavity within 12 px of the half-line from (60, 70) towards -v (base)
+  // and of that point on the apical side, wall to 19 px, then darker. Rays from inside the
+  // cavity over the apex direction +v +/- 140 degrees meet the straight walls ever more
+  // obliquely towards the base (at 40 degrees at the last ray, where the wall is 1.6 times as
+  // long along the ray as across it). The shape coupling compares thickness across the wall,
+  // so it does not pull those rays' epicardium in: on the straight walls the epicardium is on
+  // average within 1 px of 19 px (measured 0.78 px; compared along the ray, 1.51 px).
+  FloatImage img(120, 140);
+  for (int v = 0; v < 140; ++v)
+    for (int u = 0; u < 120; ++u) {
+      const double d = v <= 70 ? std::abs(u - 60.0) : std::hypot(u - 60.0, v - 70.0);
+      img.at(u, v) = d < 12 ? 700.f : (d < 19 ? 300.f : 80.f);
+    }
+  ShortAxisBoundaryOptions o;
+  o.rays = 120;
+  o.startAngleDeg = 90 - 140;
+  o.spanDeg = 2 * 140;
+  o.maxRadiusMm = 70;
+  o.maxWallMm = 30;
+  const ShortAxisBoundary b = shortAxisBoundary(img, {60, 75}, 1.0, o);
+  ASSERT_FALSE(b.endo.empty());
+  double error = 0;
+  int n = 0;
+  for (const auto& p : b.epi.points) {
+    const double d = p.y() <= 70 ? std::abs(p.x() - 60.0) : std::hypot(p.x() - 60.0, p.y() - 70.0);
+    EXPECT_NEAR(d, 19.0, 2.0) << "at (" << p.x() << ", " << p.y() << ")";
+    if (p.y() < 65) {
+      error += std::abs(d - 19.0);
+      ++n;
+    }
+  }
+  ASSERT_GT(n, 10);
+  EXPECT_LT(error / n, 1.0);
+}

@@ -69,8 +69,8 @@ TEST(FitCommand, DemoSegmentsAndFitsExampleData)
   EXPECT_GT(s["quality"]["mean"].get<double>(), s["tps"]["quality"]["mean"].get<double>());
   // The base-plane limit held part of the base rim, the landmarks slid, the cuts by the slice
   // planes were pulled onto the contours (closer to them than TPS's: measured 0.08 against
-  // 0.15 mm), and the fit is closer to the truth than TPS (measured 0.345 / 2.21 mm against
-  // 0.367 / 2.35 mm).
+  // 0.14 mm), and the fit is closer to the truth than TPS (measured 0.299 / 2.30 mm against
+  // 0.320 / 2.39 mm).
   EXPECT_GT(s["base_limited_vertices"].get<int>(), 0);
   EXPECT_GT(s["landmark_slide_mm"].get<double>(), 0.05);
   EXPECT_GT(s["contour_points"].get<int>(), 1000);
@@ -86,7 +86,7 @@ TEST(FitCommand, DemoSegmentsAndFitsExampleData)
   // row embedded or reported.
   const auto& fem = s["fem"];
   EXPECT_EQ(fem["inverted"], 0);
-  EXPECT_GE(fem["min_dihedral_deg"].get<double>(), 4.0); // no degenerate slivers (measured 5.9)
+  EXPECT_GE(fem["min_dihedral_deg"].get<double>(), 4.0); // no degenerate slivers (measured 5.5)
   EXPECT_NEAR(fem["volume_ml"].get<double>(), 141.2, 0.05 * 141.2);
   for (const char* surface : {"endo", "epi", "base"})
     EXPECT_GT(fem["surface_facets"][surface].get<int>(), 100) << surface;
@@ -112,8 +112,8 @@ TEST(FitCommand, DemoSegmentsAndFitsExampleData)
   EXPECT_LE(sd["distance_to_truth_mm"]["hausdorff"].get<double>(), 3.0);
   EXPECT_LE(sd["landmark_residual_mm"]["max"].get<double>(), 0.1);
 
-  // The original method's model on the same segmented contours: the bounds that hold (its
-  // Hausdorff distance, 3.3 mm, does not: docs/fit.md), and better than TPS on all three.
+  // The original method's model on the same segmented contours: the same bounds (measured
+  // 0.403 / 2.95 mm, quality 0.918), and better than TPS on all three (0.608 / 5.52 mm, 0.888).
   const fs::path paper = fs::path(TAGMESH_SHARED_DATA_DIR) / "LV_boundary.vtk";
   if (!fs::exists(paper))
     GTEST_SKIP() << paper << " is absent (../shared/data is not part of a user's clone)";
@@ -124,6 +124,7 @@ TEST(FitCommand, DemoSegmentsAndFitsExampleData)
   ASSERT_EQ(rl.exitCode, 0) << rl.err;
   const auto sl = readJson(lvb / "summary.json");
   EXPECT_LE(sl["distance_to_truth_mm"]["mean"].get<double>(), 0.7);
+  EXPECT_LE(sl["distance_to_truth_mm"]["hausdorff"].get<double>(), 3.0);
   EXPECT_LE(sl["landmark_residual_mm"]["max"].get<double>(), 0.1);
   EXPECT_GE(sl["quality"]["mean"].get<double>(), 0.9);
   EXPECT_GT(sl["quality"]["mean"].get<double>(), sl["tps"]["quality"]["mean"].get<double>());

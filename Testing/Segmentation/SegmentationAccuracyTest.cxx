@@ -49,9 +49,11 @@ TEST(SegmentationAccuracy, PhantomStudyMeetsTheAcceptanceBounds)
 
   // Contours: every SA slice the truth has at ED and ES.
   int scored = 0, scoredLA = 0;
+  double minDice = 1, maxSa = 0, maxLa = 0; // printed for docs/segmentation.md
   for (const ContourAgreement& a : compareContours(seg.contours, truthContours)) {
     if (a.slice.rfind("LA", 0) == 0 && (a.frame == 0 || a.frame == 7)) {
       ++scoredLA;
+      maxLa = std::max({maxLa, a.endoDistance, a.epiDistance});
       ASSERT_TRUE(a.inResult && a.inReference) << a.slice << " frame " << a.frame;
       EXPECT_LE(a.endoDistance, 1.5) << a.slice << " frame " << a.frame;
       EXPECT_LE(a.epiDistance, 1.5) << a.slice << " frame " << a.frame;
@@ -62,6 +64,8 @@ TEST(SegmentationAccuracy, PhantomStudyMeetsTheAcceptanceBounds)
     ASSERT_TRUE(a.inResult) << a.slice << " frame " << a.frame << " has no contours";
     EXPECT_GE(a.dice, 0.90) << a.slice << " frame " << a.frame;
     EXPECT_LE(0.5 * (a.endoDistance + a.epiDistance), 1.0) << a.slice << " frame " << a.frame;
+    minDice = std::min(minDice, a.dice);
+    maxSa = std::max(maxSa, 0.5 * (a.endoDistance + a.epiDistance));
   }
   EXPECT_EQ(scored, 13); // 7 SA slices at ED, 6 at ES (the basal one is above the base then)
   EXPECT_EQ(scoredLA, 4);
@@ -114,8 +118,8 @@ TEST(SegmentationAccuracy, PhantomStudyMeetsTheAcceptanceBounds)
   ASSERT_GT(expected, 1000);
   EXPECT_GE(static_cast<double>(kept) / expected, 0.85) << "markers kept through the cycle";
   EXPECT_LE(median(esErrors), 0.5) << "median error at ES, pixels";
-  std::printf("contours: %d slice frames scored; ED markers: recall %.3f precision %.3f median %.3f px; "
-              "tracked: kept %.3f, ES median %.3f px\n",
-              scored, double(matched) / ref, double(matched) / res, median(errors), double(kept) / expected,
-              median(esErrors));
+  std::printf("contours: %d slice frames scored, Dice >= %.3f, SA distance <= %.3f px, LA <= %.3f px; "
+              "ED markers: recall %.3f precision %.3f median %.3f px; tracked: kept %.3f, ES median %.3f px\n",
+              scored, minDice, maxSa, maxLa, double(matched) / ref, double(matched) / res, median(errors),
+              double(kept) / expected, median(esErrors));
 }

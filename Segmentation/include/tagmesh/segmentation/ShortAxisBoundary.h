@@ -19,6 +19,7 @@ struct ShortAxisBoundaryOptions {
   double maxWallMm = 20.0;
   double smoothingSigma = 1.0; ///< pixels, Gaussian before taking gradients
   double thicknessWeight = 2.0; ///< pull towards the median wall thickness (shape coupling)
+  double edgeWidthPx = 1.0;    ///< endocardium: tissue within this of the threshold crossing is free
   double bandMm = 4.0;         ///< with a previous frame: search within this distance of it
 };
 
