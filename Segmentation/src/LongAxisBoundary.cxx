@@ -88,7 +88,6 @@ ShortAxisBoundary longAxisBoundary(const FloatImage& detagged, const Eigen::Vect
   if (!(apexDirection.norm() > 0))
     throw Error("long-axis boundary: no apex direction");
   ShortAxisBoundaryOptions ro = o.rays;
-  ro.edgeWidthPx = 0;
   const double apexAngle = std::atan2(apexDirection.y(), apexDirection.x()) * 180.0 / M_PI;
   ro.startAngleDeg = apexAngle - o.halfSpanDeg;
   ro.spanDeg = 2 * o.halfSpanDeg;

@@ -13,6 +13,10 @@ struct LongAxisBoundaryOptions {
     ShortAxisBoundaryOptions o;
     o.rays = 120;
     o.maxRadiusMm = 90;
+    // Near the base the rays run along the wall and the endocardial edge fades: tissue
+    // counts from the threshold on, which keeps the path from wandering (with the short-axis
+    // edge width, ExampleData's LA contours were 0.02-0.08 mm farther from the truth).
+    o.edgeWidthPx = 0;
     return o;
   }();
   double halfSpanDeg = 155;     ///< rays cover apex direction +/- this
