@@ -147,8 +147,6 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
   // brighter) between the wall thickness limits beyond the endocardium.
   const int tMin = static_cast<int>(o.minWallMm / pixelMm / dr), tMax = static_cast<int>(o.maxWallMm / pixelMm / dr);
   const int t0 = hasPool ? tMin : static_cast<int>(1.5 / dr);
-  // Two passes: the second pulls each ray's thickness towards the first pass's median
-  // thickness (myocardium is about as thick all round), against weak edges of neighbours.
   // Rays cross the wall at their own angle (steeply near the base ends of a long-axis
   // slice), so the shape coupling compares the thickness across the wall: along the ray
   // times the sine of the angle between ray and endocardium, whose direction is taken over
@@ -161,6 +159,8 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
       if (t.norm() > 0)
         across[k] = std::max(0.3, std::abs(dirs[k].x() * t.y() - dirs[k].y() * t.x()) / t.norm());
     }
+  // Two passes: the second pulls each ray's thickness towards the first pass's median
+  // thickness (myocardium is about as thick all round), against weak edges of neighbours.
   std::vector<int> wall;
   double typicalThickness = -1;
   for (int pass = 0; pass < 2; ++pass) {
