@@ -10,6 +10,8 @@
 namespace tagmesh {
 namespace {
 
+constexpr int kMinLongAxisRays = 8;
+
 // Drops the points of each curve beyond the line through a and b (away from the apex) and
 // ends the curve where it crosses that line.
 void cutAtBaseLine(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& apexDirection,
@@ -93,7 +95,7 @@ ShortAxisBoundary longAxisBoundary(const FloatImage& detagged, const Eigen::Vect
   ro.spanDeg = 2 * o.halfSpanDeg;
   ShortAxisBoundary b = shortAxisBoundary(detagged, centre, pixelMm, ro, previous);
   const int K = static_cast<int>(b.epi.points.size());
-  if (K < 8 || b.endo.empty())
+  if (K < kMinLongAxisRays || b.endo.empty())
     return b;
   // Wall/blood ratio per ray; its typical value from the apical half of the rays.
   std::vector<double> ratio(K);
@@ -102,19 +104,29 @@ ShortAxisBoundary longAxisBoundary(const FloatImage& detagged, const Eigen::Vect
   std::vector<double> mid(ratio.begin() + K / 4, ratio.begin() + 3 * K / 4);
   std::nth_element(mid.begin(), mid.begin() + mid.size() / 2, mid.end());
   const double cut = o.minWallRatio * mid[mid.size() / 2];
-  // Walk from the apex (middle ray) to each end; the wall ends at the first two rays in a row
-  // below the cut.
+  // Walk from the apical window's edges to each end; the wall ends at the first two rays in a
+  // row below the cut. The apex itself is never a base: at end-systole its wall can be thin and
+  // darkened by the lung beyond it.
+  const int window = std::clamp(static_cast<int>(o.apexWindowDeg / (2 * o.halfSpanDeg) * (K - 1)), 0, K / 2 - 1);
   int lo = 0, hi = K - 1;
-  for (int k = K / 2; k > 0; --k)
+  for (int k = K / 2 - window; k > 0; --k)
     if (ratio[k] < cut && ratio[k - 1] < cut) {
       lo = k + 1;
       break;
     }
-  for (int k = K / 2; k + 1 < K; ++k)
+  for (int k = K / 2 + window; k + 1 < K; ++k)
     if (ratio[k] < cut && ratio[k + 1] < cut) {
       hi = k - 1;
       break;
     }
+  // Too few rays between the cuts (little of the slice looks like wall): no curves, so
+  // the caller leaves this frame out instead of shipping a guess.
+  if (hi - lo + 1 < kMinLongAxisRays) {
+    b.endo.points.clear();
+    b.epi.points.clear();
+    b.rayWallLevels.clear();
+    return b;
+  }
   auto trim = [&](Contour2D& c) {
     c.points = std::vector<Eigen::Vector2d>(c.points.begin() + lo, c.points.begin() + hi + 1);
     c.closed = false;

@@ -268,9 +268,11 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       }
       const ShortAxisBoundary b = longAxisBoundary(detagged[s][f], pc.head<2>(), dir.normalized(), pixelSize(g),
                                                    o.longAxis, previous ? &*previous : nullptr);
-      previous = b;
-      if (b.endo.empty() || b.epi.empty())
+      if (b.endo.empty() || b.epi.empty()) {
+        previous.reset(); // the next frame searches afresh
         continue;
+      }
+      previous = b;
       bounds.back()[f] = b;
       keep.back()[f] = true;
       appendContour(out.contours, sl, f, "endo", b.endo);

@@ -21,6 +21,7 @@ struct LongAxisBoundaryOptions {
   }();
   double halfSpanDeg = 155;     ///< rays cover apex direction +/- this
   double minWallRatio = 0.75;   ///< of the typical wall/blood ratio, where the base cuts the wall
+  double apexWindowDeg = 50;    ///< rays within this of the apex direction are never cut as base
   double endoHookMm = 6.0;      ///< endocardial ends replaced by the straight wall before them (0 = off)
 };
 
