@@ -17,6 +17,7 @@ void addPhantomCommand(CLI::App& app, const GlobalOptions& global)
     std::string out;
     phantom::PhantomOptions o;
     bool noTags = false;
+    std::vector<int> matrix{144};
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("-o,--output", args->out, "Output folder (created; files inside are replaced)")->required();
@@ -30,13 +31,17 @@ void addPhantomCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("--slice-thickness", args->o.sliceThickness, "Slice thickness, mm")->capture_default_str();
   cmd->add_option("--slice-gap", args->o.sliceGap, "Distance between SA slice centres, mm")->capture_default_str();
   cmd->add_option("--pixel-size", args->o.pixelSize, "In-plane pixel size, mm")->capture_default_str();
-  cmd->add_option("--matrix", args->o.matrix, "Image size in pixels (square)")->capture_default_str();
+  cmd->add_option("--matrix", args->matrix, "Image columns [rows] in pixels (one value: square)")
+      ->expected(1, 2)
+      ->capture_default_str();
   cmd->add_option("--rr", args->o.rrInterval, "RR interval, ms")->capture_default_str();
   cmd->add_option("--variation", args->o.variation, "Non-rigid subject variation (0 = generic shape)")
       ->capture_default_str();
   cmd->add_flag("--no-tags", args->noTags, "Untagged cine images");
   cmd->callback([args, &global]() {
     args->o.tags = !args->noTags;
+    args->o.matrix = args->matrix.front();
+    args->o.matrixRows = args->matrix.size() > 1 ? args->matrix[1] : 0;
     ProgressBar bar(global.quiet);
     const auto sum = phantom::writePhantomStudy(args->o, args->out,
                                                 [&bar](const std::string& s, double f) { bar.update(s, f); });

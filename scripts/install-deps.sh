@@ -14,6 +14,7 @@ PACKAGES=(
   libcli11-dev nlohmann-json3-dev libexpat1-dev
   xvfb xauth libgl1-mesa-dri time chromium
   clang libclang-rt-14-dev llvm
+  python3-numpy python3-matplotlib
 )
 
 missing=()

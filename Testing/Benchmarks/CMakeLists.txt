@@ -13,3 +13,15 @@ target_link_libraries(TagMeshSegmentationSweep PRIVATE TagMeshPhantom TagMesh::S
 
 add_executable(TagMeshVolumeSculptBenchmarks VolumeSculptBenchmark.cxx)
 target_link_libraries(TagMeshVolumeSculptBenchmarks PRIVATE TagMesh::Deformation benchmark::benchmark)
+
+# The robustness sweep (`bash scripts/robustness-sweep.sh`): the tagmesh command on seeded
+# phantom variants. Twelve shrunken variants run as ctest cases so that no crash comes back.
+add_executable(TagMeshRobustnessSweep RobustnessSweep.cxx SweepVariant.cxx SweepScores.cxx ChildProcess.cxx)
+target_link_libraries(TagMeshRobustnessSweep PRIVATE TagMeshPhantom TagMesh::Segmentation nlohmann_json::nlohmann_json)
+target_compile_definitions(TagMeshRobustnessSweep PRIVATE TAGMESH_EXE="$<TARGET_FILE:tagmesh>")
+add_dependencies(TagMeshRobustnessSweep tagmesh)
+foreach(k RANGE 0 11)
+  add_test(NAME RobustnessSweep.Variant${k}
+    COMMAND TagMeshRobustnessSweep --quick --only ${k} --work ${PROJECT_BINARY_DIR}/Testing/sweep-subset)
+  set_tests_properties(RobustnessSweep.Variant${k} PROPERTIES TIMEOUT 300 LABELS sweep)
+endforeach()

@@ -19,13 +19,13 @@ SliceGeometry centredGeometry(const Eigen::Vector3d& centre, const Eigen::Vector
                               const PhantomOptions& o)
 {
   SliceGeometry g;
-  g.columns = g.rows = o.matrix;
+  g.columns = o.matrix;
+  g.rows = o.rows();
   g.columnSpacing = g.rowSpacing = o.pixelSize;
   g.thickness = o.sliceThickness;
   g.rowDirection = eu;
   g.columnDirection = ev;
-  const double half = 0.5 * (o.matrix - 1) * o.pixelSize;
-  g.origin = centre - half * eu - half * ev;
+  g.origin = centre - 0.5 * (g.columns - 1) * o.pixelSize * eu - 0.5 * (g.rows - 1) * o.pixelSize * ev;
   return g;
 }
 

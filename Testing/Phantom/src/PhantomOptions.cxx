@@ -30,6 +30,7 @@ void PhantomOptions::validate() const
   require(finite(sliceGap) && sliceGap > 0 && sliceGap <= 30, "--slice-gap", "0 to 30 mm", sliceGap);
   require(finite(pixelSize) && pixelSize >= 0.5 && pixelSize <= 4, "--pixel-size", "0.5 to 4 mm", pixelSize);
   require(matrix >= 32 && matrix <= 512, "--matrix", "32 to 512 pixels", matrix);
+  require(matrixRows == 0 || (matrixRows >= 32 && matrixRows <= 512), "--matrix", "32 to 512 rows", matrixRows);
   require(finite(rrInterval) && rrInterval >= 300 && rrInterval <= 2000, "--rr", "300 to 2000 ms", rrInterval);
   require(finite(variation) && variation >= 0 && variation <= 2, "--variation", "0 to 2", variation);
   // The SA stack must stay inside the LV (apex of the default heart is about 94 mm below the base).
@@ -39,7 +40,7 @@ void PhantomOptions::validate() const
 
 std::map<std::string, std::string> PhantomOptions::toMap() const
 {
-  return {{"seed", std::to_string(seed)},
+  std::map<std::string, std::string> m = {{"seed", std::to_string(seed)},
           {"snr", formatNumber(snr, 4)},
           {"tag_spacing_mm", formatNumber(tagSpacing, 4)},
           {"tag_angle_deg", formatNumber(tagAngle, 4)},
@@ -53,6 +54,9 @@ std::map<std::string, std::string> PhantomOptions::toMap() const
           {"matrix", std::to_string(matrix)},
           {"rr_interval_ms", formatNumber(rrInterval, 4)},
           {"variation", formatNumber(variation, 4)}};
+  if (rows() != matrix) // recorded only when it differs, so that older studies read the same
+    m["matrix_rows"] = std::to_string(rows());
+  return m;
 }
 
 } // namespace tagmesh::phantom

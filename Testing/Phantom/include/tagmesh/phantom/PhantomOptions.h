@@ -19,7 +19,9 @@ struct PhantomOptions {
   double sliceThickness = 8.0;  ///< mm
   double sliceGap = 10.0;       ///< mm between SA slice centres
   double pixelSize = 1.40625;   ///< mm (in-plane, square pixels)
-  int matrix = 144;             ///< image columns = rows (144 x 1.40625 mm = 202.5 mm field of view)
+  int matrix = 144;             ///< image columns (144 x 1.40625 mm = 202.5 mm field of view)
+  int matrixRows = 0;           ///< image rows, 0 = as many as columns
+  int rows() const { return matrixRows > 0 ? matrixRows : matrix; }
   double rrInterval = 800.0;    ///< ms
   double variation = 1.0;       ///< scale of the subject's non-rigid variation (0 = generic shape)
 
