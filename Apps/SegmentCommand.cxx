@@ -76,6 +76,7 @@ void addSegmentCommand(CLI::App& app, const GlobalOptions& global)
                         {"tag_families_estimated", r.familiesEstimated},
                         {"lv_centre_px", {r.centre.x(), r.centre.y()}},
                         {"frames_with_contours", r.framesWithContours},
+                        {"frames_left_out", r.leftOut},
                         {"markers_ed", r.markersAtEndDiastole}});
       if (args->noPictures)
         continue;
@@ -89,6 +90,10 @@ void addSegmentCommand(CLI::App& app, const GlobalOptions& global)
       }
     }
     summary["slices"] = slices;
+    nlohmann::json leftOut = nlohmann::json::array();
+    for (const auto& [name, reason] : study.leftOut)
+      leftOut.push_back({{"name", name}, {"reason", reason}});
+    summary["series_left_out"] = leftOut;
     summary["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     writeFileAtomically(stage.path("segmentation.json"), summary.dump(2) + "\n");
     stage.commit();

@@ -55,55 +55,108 @@ std::vector<BloodPoolCandidate> bloodPoolCandidates(const FloatImage& detagged, 
   return out;
 }
 
-std::vector<Eigen::Vector2d> chooseLVCentres(const std::vector<std::vector<BloodPoolCandidate>>& candidates,
-                                             const std::vector<SliceGeometry>& geometry,
-                                             const std::vector<std::string>& names)
+namespace {
+
+struct Line {
+  Eigen::Vector3d p0, dir;
+  double distance(const Eigen::Vector3d& x) const { return ((x - p0) - (x - p0).dot(dir) * dir).norm(); }
+};
+
+constexpr double kInlierMm = 10.0;     // a slice's centre this close to the line is on it
+constexpr std::size_t kTopCandidates = 3;
+
+// Slices whose nearest candidate lies within kInlierMm, and the sum of the capped distances.
+std::pair<int, double> support(const Line& line, const std::vector<std::vector<Eigen::Vector3d>>& points)
 {
-  std::vector<Eigen::Vector2d> out;
+  int inliers = 0;
+  double cost = 0;
+  for (const auto& slice : points) {
+    double best = kInlierMm;
+    for (const auto& x : slice)
+      best = std::min(best, line.distance(x));
+    inliers += best < kInlierMm;
+    cost += best;
+  }
+  return {inliers, cost};
+}
+
+// Least-squares line through the nearest candidate of each slice on `line`.
+Line refit(const Line& line, const std::vector<std::vector<Eigen::Vector3d>>& points)
+{
+  std::vector<Eigen::Vector3d> on;
+  for (const auto& slice : points) {
+    const Eigen::Vector3d* best = nullptr;
+    for (const auto& x : slice)
+      if (line.distance(x) < kInlierMm && (!best || line.distance(x) < line.distance(*best)))
+        best = &x;
+    if (best)
+      on.push_back(*best);
+  }
+  if (on.size() < 2)
+    return line;
+  Eigen::MatrixX3d P(on.size(), 3);
+  for (std::size_t i = 0; i < on.size(); ++i)
+    P.row(i) = on[i].transpose();
+  Line out;
+  out.p0 = P.colwise().mean().transpose();
+  const Eigen::MatrixX3d Q = P.rowwise() - out.p0.transpose();
+  out.dir = Eigen::JacobiSVD<Eigen::MatrixXd>(Q, Eigen::ComputeThinV).matrixV().col(0);
+  return out;
+}
+
+} // namespace
+
+std::vector<std::optional<Eigen::Vector2d>>
+chooseLVCentres(const std::vector<std::vector<BloodPoolCandidate>>& candidates,
+                const std::vector<SliceGeometry>& geometry, const std::vector<std::string>& names)
+{
+  std::vector<std::optional<Eigen::Vector2d>> out(candidates.size());
+  std::vector<std::vector<Eigen::Vector3d>> points(candidates.size()); // the best few, patient mm
+  int withCandidates = 0;
   for (std::size_t s = 0; s < candidates.size(); ++s) {
     if (candidates[s].empty())
-      throw Error(names[s] + ": no blood pool found to seed the LV (pass --seed to give the LV centre)");
-    out.push_back(candidates[s].front().centre);
+      continue;
+    out[s] = candidates[s].front().centre;
+    ++withCandidates;
+    for (std::size_t k = 0; k < std::min(kTopCandidates, candidates[s].size()); ++k)
+      points[s].push_back(geometry[s].toPatient(candidates[s][k].centre.x(), candidates[s][k].centre.y()));
   }
-  if (candidates.size() < 3)
+  if (withCandidates == 0 && !candidates.empty())
+    throw Error((candidates.size() == 1 ? names.front() : "every short-axis slice") +
+                ": no blood pool found to seed the LV (pass --seed to give the LV centre)");
+  if (withCandidates < 3)
     return out;
-  // Robust line: fit to all, drop the worst slice while it is more than 10 mm off, refit.
-  std::vector<std::size_t> keep(candidates.size());
-  for (std::size_t i = 0; i < keep.size(); ++i)
-    keep[i] = i;
-  Eigen::Vector3d p0, dir;
-  auto fit = [&]() {
-    Eigen::MatrixX3d P(keep.size(), 3);
-    for (std::size_t i = 0; i < keep.size(); ++i)
-      P.row(i) = geometry[keep[i]].toPatient(out[keep[i]].x(), out[keep[i]].y()).transpose();
-    p0 = P.colwise().mean().transpose();
-    const Eigen::MatrixX3d Q = P.rowwise() - p0.transpose();
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(Q, Eigen::ComputeThinV);
-    dir = svd.matrixV().col(0);
-  };
-  auto offLine = [&](const Eigen::Vector3d& x) { return ((x - p0) - (x - p0).dot(dir) * dir).norm(); };
-  fit();
-  while (keep.size() > 3) {
-    std::size_t worst = 0;
-    double worstDist = -1;
-    for (std::size_t i = 0; i < keep.size(); ++i) {
-      const double d = offLine(geometry[keep[i]].toPatient(out[keep[i]].x(), out[keep[i]].y()));
-      if (d > worstDist) {
-        worstDist = d;
-        worst = i;
-      }
-    }
-    if (worstDist <= 10.0)
-      break;
-    keep.erase(keep.begin() + worst);
-    fit();
-  }
+  // The LV axis: of the lines through two candidates of two slices, running within 45 degrees
+  // of the slices' normal, the one most slices have a candidate near (then the nearest). One
+  // decoy, however bright or far, cannot tilt it (a least-squares line through the best
+  // candidates can be pulled onto the decoy).
+  const Eigen::Vector3d normal = geometry.front().normal();
+  Line best;
+  std::pair<int, double> bestSupport{-1, 0};
+  for (std::size_t a = 0; a < points.size(); ++a)
+    for (std::size_t b = a + 1; b < points.size(); ++b)
+      for (const auto& x : points[a])
+        for (const auto& y : points[b]) {
+          if ((y - x).norm() < 1e-9)
+            continue;
+          const Line line{x, (y - x).normalized()};
+          if (std::abs(line.dir.dot(normal)) < std::cos(45.0 * M_PI / 180.0))
+            continue;
+          const auto sup = support(line, points);
+          if (sup.first > bestSupport.first || (sup.first == bestSupport.first && sup.second < bestSupport.second)) {
+            best = line;
+            bestSupport = sup;
+          }
+        }
+  if (bestSupport.first < 2)
+    return out; // no two slices line up along the axis: each keeps its best candidate
+  const Line axis = refit(best, points);
   for (std::size_t s = 0; s < candidates.size(); ++s) {
-    double best = 1e300;
+    double nearest = 1e300;
     for (const auto& c : candidates[s]) {
-      const double d = offLine(geometry[s].toPatient(c.centre.x(), c.centre.y()));
-      if (d < best) {
-        best = d;
+      const double d = axis.distance(geometry[s].toPatient(c.centre.x(), c.centre.y()));
+      if (d < nearest) {
+        nearest = d;
         out[s] = c.centre;
       }
     }

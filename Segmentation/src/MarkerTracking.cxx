@@ -1,5 +1,6 @@
 #include "tagmesh/segmentation/MarkerTracking.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tagmesh {
@@ -43,6 +44,60 @@ void trackGridMarkers(std::vector<TrackedMarker>& markers, const TagFamilyRespon
       markers[m].velocity = next[m] - markers[m].p;
       markers[m].p = next[m];
     }
+}
+
+namespace {
+
+// Where marker k should be now: its start moved as its live neighbours moved since theirs.
+Eigen::Vector2d predictFromNeighbours(const std::vector<TrackedMarker>& markers, const TrackedMarker& k, double spacing)
+{
+  Eigen::Vector2d shift = Eigen::Vector2d::Zero();
+  double weight = 0;
+  int count = 0;
+  for (const TrackedMarker& n : markers) {
+    if (!n.alive || n.kind != "grid")
+      continue;
+    const double d = (n.start - k.start).norm();
+    if (d > 2.5 * spacing)
+      continue;
+    const double w = std::exp(-0.5 * d * d / (spacing * spacing));
+    shift += w * (n.p - n.start);
+    weight += w;
+    ++count;
+  }
+  return count >= 2 ? Eigen::Vector2d(k.start + shift / weight) : k.p;
+}
+
+} // namespace
+
+void recoverGridMarkers(std::vector<TrackedMarker>& markers, const TagFamilyResponse& a, const TagFamilyResponse& b,
+                        const Contour2D& endo, const Contour2D& epi, double spacing, double maxMove)
+{
+  std::vector<std::size_t> back;
+  std::vector<Eigen::Vector2d> where;
+  for (std::size_t m = 0; m < markers.size(); ++m) {
+    const TrackedMarker& k = markers[m];
+    if (k.alive || k.kind != "grid")
+      continue;
+    const Eigen::Vector2d predicted = predictFromNeighbours(markers, k, spacing);
+    Eigen::Vector2d p = predicted;
+    if (!refineTagCrossing(a, b, p) || (p - predicted).norm() > maxMove || !insideMyocardium(endo, epi, p))
+      continue;
+    const auto held = [&](const Eigen::Vector2d& q) { return (q - p).norm() < 0.5 * spacing; };
+    bool taken = std::any_of(where.begin(), where.end(), held);
+    for (const TrackedMarker& n : markers)
+      taken = taken || (n.alive && n.kind == "grid" && held(n.p));
+    if (taken)
+      continue;
+    back.push_back(m);
+    where.push_back(p);
+  }
+  for (std::size_t k = 0; k < back.size(); ++k) {
+    TrackedMarker& m = markers[back[k]];
+    m.alive = m.visible = true;
+    m.velocity.setZero();
+    m.p = where[k];
+  }
 }
 
 void trackContourMarkers(std::vector<TrackedMarker>& markers, const std::vector<ContourTagPoint>& crossings,

@@ -103,6 +103,16 @@ std::optional<ShortAxisBoundary> initialBoundary(const std::vector<ContourPoint>
   return b;
 }
 
+// " (SA01: reason; ...)": why each slice was left out, for the one-line error.
+std::string leftOutSummary(const std::vector<SliceSegmentationReport>& slices)
+{
+  std::string s;
+  for (const auto& r : slices)
+    if (!r.leftOut.empty())
+      s += (s.empty() ? " (" : "; ") + r.name + ": " + r.leftOut.begin()->first;
+  return s.empty() ? s : s + ")";
+}
+
 } // namespace
 
 std::vector<TagFamily> prescribedTagFamilies(const StudyImage& s)
@@ -186,34 +196,52 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       } else
         candidates.push_back(bloodPoolCandidates(detagged[s][study.endDiastolicFrame], pixelSize(g)));
     }
-  const std::vector<Eigen::Vector2d> centres = chooseLVCentres(candidates, geometry, names);
+  const std::vector<std::optional<Eigen::Vector2d>> centres = chooseLVCentres(candidates, geometry, names);
 
   // Contours through the cycle, each frame seeded by the previous one.
   std::vector<std::vector<ShortAxisBoundary>> bounds(sa.size(), std::vector<ShortAxisBoundary>(frames));
   for (std::size_t i = 0; i < sa.size(); ++i) {
     const std::size_t s = sa[i];
     const double px = pixelSize(study.slices[s].image.geometry);
-    out.slices[s].centre = centres[i];
+    if (!centres[i])
+      continue; // its frames are left out below, with the reason
+    out.slices[s].centre = *centres[i];
     const ShortAxisBoundary* previous = initial[i] ? &*initial[i] : nullptr;
     for (int f : frameOrder(study.endDiastolicFrame, frames)) {
-      const Eigen::Vector2d c =
-          previous && !previous->endo.empty() ? contourCentroid(previous->endo) : (previous ? previous->centre : centres[i]);
+      const Eigen::Vector2d c = previous && !previous->endo.empty() ? contourCentroid(previous->endo)
+                                                                    : (previous ? previous->centre : *centres[i]);
       bounds[i][f] = shortAxisBoundary(detagged[s][f], c, px, o.boundary, previous);
       previous = &bounds[i][f];
       step(study.slices[s].name + " contours");
     }
   }
-  // A slice above the base shows a darker ring (no myocardium): compare with the others.
+  // A slice above the base shows a darker ring (no myocardium), one beyond the apex or on
+  // another structure a darker "pool" than the LV blood of the other slices: compare.
   std::vector<std::vector<bool>> keep(sa.size(), std::vector<bool>(frames, true));
   for (int f = 0; f < frames; ++f) {
-    std::vector<double> levels;
+    std::vector<double> levels, blood;
     for (std::size_t i = 0; i < sa.size(); ++i)
-      levels.push_back(bounds[i][f].wallLevel / std::max(1e-9, bounds[i][f].bloodLevel));
-    const double typical = median(levels);
+      if (centres[i]) {
+        levels.push_back(bounds[i][f].wallLevel / std::max(1e-9, bounds[i][f].bloodLevel));
+        blood.push_back(bounds[i][f].bloodLevel);
+      }
+    const double typical = median(levels), typicalBlood = median(blood);
     for (std::size_t i = 0; i < sa.size(); ++i) {
-      keep[i][f] = !(sa.size() >= 3 && levels[i] < o.minWallRatio * typical);
-      if (!keep[i][f])
+      const double level = bounds[i][f].wallLevel / std::max(1e-9, bounds[i][f].bloodLevel);
+      const char* reason = nullptr;
+      if (!centres[i])
+        reason = "no blood pool found to seed the LV (pass --seed to give the LV centre)";
+      else if (levels.size() >= 3 && level < o.minWallRatio * typical)
+        reason = "no myocardium (above the base)";
+      else if (blood.size() >= 3 && bounds[i][f].bloodLevel < o.minBloodRatio * typicalBlood)
+        reason = "no LV blood pool (beyond the apex, or another structure)";
+      else if (bounds[i][f].epi.empty())
+        reason = "no wall found";
+      keep[i][f] = !reason;
+      if (reason) {
+        ++out.slices[sa[i]].leftOut[reason];
         continue;
+      }
       const StudyImage& sl = study.slices[sa[i]];
       appendContour(out.contours, sl, f, "endo", bounds[i][f].endo);
       appendContour(out.contours, sl, f, "epi", bounds[i][f].epi);
@@ -243,6 +271,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
           area.push_back(contourArea(bounds[i][f].endo));
         }
       if (c.size() < 2) {
+        ++out.slices[s].leftOut["fewer than two short-axis contours give the LV axis"];
         previous.reset();
         continue;
       }
@@ -262,13 +291,22 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
         axis = -axis;
       const Eigen::Vector3d pc = g.toPixel(mean), pa = g.toPixel(mean + 10 * axis);
       const Eigen::Vector2d dir = (pa - pc).head<2>();
-      if (!detagged[s][f].inside(pc.x(), pc.y()) || dir.norm() < 1e-6) {
+      const char* reason = nullptr;
+      if (std::abs(pc.z()) > o.maxLongAxisOffsetMm)
+        reason = "the plane misses the LV axis (no long-axis view of the LV)";
+      else if (std::abs(axis.dot(g.normal())) > std::sin(45 * M_PI / 180) || dir.norm() < 1e-6)
+        reason = "the plane does not run along the LV axis";
+      else if (!detagged[s][f].inside(pc.x(), pc.y()))
+        reason = "the LV axis lies off the image";
+      if (reason) {
+        ++out.slices[s].leftOut[reason];
         previous.reset();
         continue;
       }
       const ShortAxisBoundary b = longAxisBoundary(detagged[s][f], pc.head<2>(), dir.normalized(), pixelSize(g),
                                                    o.longAxis, previous ? &*previous : nullptr);
       if (b.endo.empty() || b.epi.empty()) {
+        ++out.slices[s].leftOut["no wall found along the LV axis"];
         previous.reset(); // the next frame searches afresh
         continue;
       }
@@ -280,6 +318,8 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       ++out.slices[s].framesWithContours;
     }
   }
+  if (out.contours.empty())
+    throw Error(study.source.string() + ": no slice shows the LV" + leftOutSummary(out.slices));
   // Markers: found at end-diastole (tags straight as applied), then tracked.
   for (std::size_t i = 0; i < analysed.size() && o.markers; ++i) {
     const std::size_t s = analysed[i];
@@ -294,9 +334,9 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     std::vector<TrackedMarker> tracked;
     bool first = true;
     for (int f : frameOrder(study.endDiastolicFrame, frames)) {
-      if (!keep[i][f]) {
+      if (!keep[i][f]) { // the slice shows no myocardium now: its markers wait where they were
         for (auto& m : tracked)
-          m.alive = false;
+          m.velocity.setZero();
         first = false;
         continue;
       }
@@ -313,7 +353,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
             m.i = tagLineIndex(fam[0], ref, p);
             m.j = tagLineIndex(fam[1], ref, p);
             m.id = (s + 1) * 100000L + (m.i + 50) * 100L + (m.j + 50);
-            m.p = p;
+            m.p = m.start = p;
             tracked.push_back(m);
           }
         for (int family = 0; family < static_cast<int>(std::min<std::size_t>(2, fam.size())); ++family)
@@ -331,8 +371,10 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
             }
         out.slices[s].markersAtEndDiastole = static_cast<int>(tracked.size());
       } else {
-        if (fam.size() >= 2)
+        if (fam.size() >= 2) {
           trackGridMarkers(tracked, responses[0], responses[1], endo, epi, maxMove);
+          recoverGridMarkers(tracked, responses[0], responses[1], endo, epi, minSpacing, o.recoveryMove * minSpacing);
+        }
         for (int family = 0; family < static_cast<int>(std::min<std::size_t>(2, fam.size())); ++family)
           for (const char* kind : {"endo", "epi"})
             trackContourMarkers(tracked, contourTagCrossings(responses[family], kind[1] == 'n' ? endo : epi), kind,

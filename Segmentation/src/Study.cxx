@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace fs = std::filesystem;
 
@@ -56,6 +57,25 @@ void classifySliceRoles(std::vector<StudyImage>& slices)
                    : SliceRole::LA;
 }
 
+namespace {
+
+// The cine's frame count: the count most series share (ties: the larger count).
+int mostCommonFrameCount(const std::vector<NamedSlice>& series)
+{
+  std::map<int, int> count;
+  for (const auto& s : series)
+    ++count[s.image.frameCount()];
+  int best = 0, bestCount = 0;
+  for (const auto& [frames, n] : count)
+    if (n >= bestCount) {
+      best = frames;
+      bestCount = n;
+    }
+  return best;
+}
+
+} // namespace
+
 Study loadStudy(const fs::path& path, const std::function<void(double)>& progress)
 {
   std::error_code ec;
@@ -88,7 +108,14 @@ Study loadStudy(const fs::path& path, const std::function<void(double)>& progres
   } else {
     if (!fs::is_directory(path, ec))
       throw Error(path.string() + ": not a study (expected a DICOM folder, a study.json or a folder holding one)");
-    for (auto& ns : readDicomFolder(path)) {
+    std::vector<NamedSlice> series = readDicomFolder(path);
+    const int frames = mostCommonFrameCount(series);
+    for (auto& ns : series) {
+      if (ns.image.frameCount() != frames) {
+        study.leftOut.emplace_back(ns.name, std::to_string(ns.image.frameCount()) + " frames where the study's cine has " +
+                                                std::to_string(frames) + " (a localiser or another sequence)");
+        continue;
+      }
       StudyImage s;
       s.name = ns.name;
       s.image = std::move(ns.image);

@@ -1,9 +1,13 @@
 // `tagmesh segment`: outputs on the example study, and refusals that leave nothing behind.
 #include "tagmesh/segmentation/ContourTable.h"
 #include "tagmesh/segmentation/MarkerTable.h"
+#include "tagmesh/segmentation/SliceImageIO.h"
 #include "tagmesh/test/TestSupport.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
 
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -64,4 +68,53 @@ TEST(SegmentCommand, InitialContoursOfAnUnknownSliceAreRefusedWithNoOutput)
   EXPECT_EQ(missing.exitCode, 2);
   EXPECT_NE(missing.err.find("absent.csv"), std::string::npos) << missing.err;
   EXPECT_FALSE(fs::exists(out));
+}
+
+namespace {
+
+void dcmodify(const std::string& args, const fs::path& file)
+{
+  const std::string cmd = "dcmodify -nb -q " + args + " " + file.string() + " >/dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
+
+} // namespace
+
+TEST(SegmentCommand, ALocaliserAndAnRVViewAreLeftOutAndReported)
+{
+  // ExampleData's DICOM folder with two series a real study brings: a one-image localiser
+  // (another series), and the second long-axis view moved 30 mm along its normal, so that it
+  // misses the LV axis (as an RV view does). Both are left out and named in
+  // segmentation.json; the rest is segmented as before.
+  const fs::path dir = test::tempDir("segment-left-out");
+  fs::copy(fs::path(TAGMESH_SOURCE_DIR) / "ExampleData/study/dicom", dir / "dicom", fs::copy_options::recursive);
+  fs::create_directories(dir / "dicom/LOC");
+  fs::copy(dir / "dicom/SA04/IM_0001.dcm", dir / "dicom/LOC/IM_0001.dcm");
+  dcmodify("-m \"(0020,000e)=2.25.4242\" -m \"(0008,103e)=localiser\" -m \"(0020,0011)=99\"",
+           dir / "dicom/LOC/IM_0001.dcm");
+  const SliceImage la = readDicomSeries(dir / "dicom/LA02");
+  const Eigen::Vector3d o = la.geometry.origin + 30.0 * la.geometry.normal();
+  for (const auto& e : fs::directory_iterator(dir / "dicom/LA02"))
+    dcmodify("-m \"(0020,0032)=" + std::to_string(o.x()) + "\\\\" + std::to_string(o.y()) + "\\\\" +
+                 std::to_string(o.z()) + "\"",
+             e.path());
+  const fs::path out = dir / "out";
+  const auto r = test::runTagmesh("segment " + (dir / "dicom").string() + " --no-markers --no-pictures -o " +
+                                  out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::ifstream in(out / "segmentation.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["series_left_out"].size(), 1u);
+  EXPECT_EQ(j["series_left_out"][0]["name"], "localiser");
+  int saWithContours = 0;
+  for (const auto& s : j["slices"]) {
+    const std::string name = s["name"];
+    if (name.find("LA02") != std::string::npos) {
+      EXPECT_EQ(s["frames_with_contours"], 0);
+      EXPECT_EQ(s["frames_left_out"].value("the plane misses the LV axis (no long-axis view of the LV)", 0), 20);
+    } else if (s["role"] == "SA") {
+      saWithContours += s["frames_with_contours"].get<int>() > 0;
+    }
+  }
+  EXPECT_EQ(saWithContours, 7);
 }

@@ -2,9 +2,11 @@
 // Material markers followed from frame to frame. A tag crossing keeps its tag-line indices,
 // so in the next frame it is the crossing Newton reaches from its last position (the phase
 // of a tag line is carried by the tissue); a tag line meeting a contour is the crossing of
-// the same line with the new contour nearest its last position. A marker that cannot be
-// followed (no convergence, a jump) is dropped for good, never re-assigned to another line;
-// one that steps just outside the segmented myocardium is kept but hidden for that frame.
+// the same line with the new contour nearest its last position. A grid marker that cannot
+// be followed (no convergence, a jump) is lost, never re-assigned to another line; later
+// frames may bring it back at the crossing its neighbours' motion predicts for it (the tags
+// fade, the slice leaves the heart for some frames and comes back). One that steps just
+// outside the segmented myocardium is kept but hidden for that frame.
 #include "tagmesh/segmentation/TagCrossings.h"
 
 #include <string>
@@ -18,6 +20,7 @@ struct TrackedMarker {
   std::string kind;          ///< "grid", "endo", "epi"
   int family = -1;           ///< for contour markers: the family of the line
   Eigen::Vector2d p = Eigen::Vector2d::Zero();
+  Eigen::Vector2d start = Eigen::Vector2d::Zero();    ///< position where it was found (end-diastole)
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero(); ///< last frame-to-frame displacement
   bool alive = true;
   bool visible = true;       ///< inside this frame's myocardium (only visible markers are output)
@@ -32,6 +35,14 @@ int tagLineIndex(const TagFamily& family, const Eigen::Vector2d& reference, cons
 /// `maxMove` from that prediction to the frame of `a`/`b` (contours of that frame).
 void trackGridMarkers(std::vector<TrackedMarker>& markers, const TagFamilyResponse& a, const TagFamilyResponse& b,
                       const Contour2D& endo, const Contour2D& epi, double maxMove);
+
+/// Brings lost grid markers back. Each is predicted at its start carried by the motion of its
+/// live neighbours within 2.5 `spacing` (Gaussian weights, sigma = spacing), or at its last
+/// position with fewer than two such neighbours, and is taken back where Newton converges
+/// within `maxMove` of that prediction, inside the myocardium, on a crossing that no live
+/// marker holds (none within half a spacing). Call after trackGridMarkers.
+void recoverGridMarkers(std::vector<TrackedMarker>& markers, const TagFamilyResponse& a, const TagFamilyResponse& b,
+                        const Contour2D& endo, const Contour2D& epi, double spacing, double maxMove);
 
 /// Advances the live contour markers of `kind` and `family` to the given crossings.
 void trackContourMarkers(std::vector<TrackedMarker>& markers, const std::vector<ContourTagPoint>& crossings,

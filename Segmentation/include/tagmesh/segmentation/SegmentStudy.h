@@ -12,6 +12,7 @@
 #include "tagmesh/segmentation/TagSpectrum.h"
 
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,8 +36,14 @@ struct SegmentationOptions {
   bool markers = true;
   double localisationSigmaFactor = 0.4;    ///< markers tracked with the bank above, then placed with
                                            ///< this narrower window (less bias from strain); 0 = off
+  double recoveryMove = 0.3;               ///< a lost marker comes back within this fraction of the
+                                           ///< tag spacing of where its neighbours carry it
   double minWallRatio = 0.75;              ///< a slice whose wall is darker than this fraction of the
                                            ///< study's median wall shows no myocardium (above the base)
+  double maxLongAxisOffsetMm = 15;         ///< a long-axis plane farther than this from the LV axis
+                                           ///< (an RV view) is left out
+  double minBloodRatio = 0.7;              ///< a slice whose "pool" is darker than this fraction of the
+                                           ///< study's median LV blood shows no LV cavity
 };
 
 struct SliceSegmentationReport {
@@ -47,6 +54,7 @@ struct SliceSegmentationReport {
   std::vector<double> peakRatios;        ///< spectrum peak strengths when estimated
   Eigen::Vector2d centre = Eigen::Vector2d::Zero(); ///< LV centre at end-diastole, pixels
   int framesWithContours = 0;
+  std::map<std::string, int> leftOut;    ///< frames left out, by reason (the slice is unsure there)
   int markersAtEndDiastole = 0;
 };
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tagmesh {
@@ -25,13 +26,17 @@ struct Study {
   std::vector<StudyImage> slices;
   int endDiastolicFrame = 0;
   double rrInterval = 0;             ///< ms, 0 = unknown
+  /// Series of a DICOM folder not taken as slices, with the reason (a localiser, a series with
+  /// another number of frames than the cine's).
+  std::vector<std::pair<std::string, std::string>> leftOut;
   int frameCount() const;            ///< frames of the shortest slice
   /// End-systole by timing: the frame nearest 35 % of the RR interval (trigger times), else
   /// frame round(0.35 * frames). Segmentation may refine it by the smallest cavity.
   int endSystolicFrame() const;
 };
 
-/// Loads `path`: a study.json, a folder holding one, or a DICOM folder. `progress(fraction)`
+/// Loads `path`: a study.json, a folder holding one, or a DICOM folder (whose series with
+/// another frame count than most are left out, see Study::leftOut). `progress(fraction)`
 /// is called while reading. Throws Error naming the file for unreadable or inconsistent input.
 Study loadStudy(const std::filesystem::path& path, const std::function<void(double)>& progress = {});
 

@@ -1,0 +1,131 @@
+// Long-axis boundaries, LV centres and marker recovery on analytic images and point sets
+// whose answer is known: the cases a real study brings that the phantom's defaults did not.
+#include "tagmesh/segmentation/Error.h"
+#include "tagmesh/segmentation/GaborFilterBank.h"
+#include "tagmesh/segmentation/LVCentre.h"
+#include "tagmesh/segmentation/LongAxisBoundary.h"
+#include "tagmesh/segmentation/MarkerTracking.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace tagmesh;
+
+namespace {
+
+// A long-axis view: blood within 20 px of the half-line from (60, 70) towards -v (the base)
+// and of that point on the apical side, wall to 28 px, dark beyond. Above v = `baseV` the
+// "wall" is mediastinum (darker than myocardium); within 40 degrees of the apex (+v, seen
+// from (60, 70)) the wall has `apexWall`'s intensity.
+FloatImage longAxisView(double baseV, float apexWall)
+{
+  FloatImage img(120, 140);
+  for (int v = 0; v < 140; ++v)
+    for (int u = 0; u < 120; ++u) {
+      const double d = v <= 70 ? std::abs(u - 60.0) : std::hypot(u - 60.0, v - 70.0);
+      const double fromApex = std::atan2(std::abs(u - 60.0), v - 70.0) * 180 / M_PI;
+      float wall = v < baseV ? 120.f : (v > 70 && fromApex < 40 ? apexWall : 300.f);
+      img.at(u, v) = d < 20 ? 700.f : (d < 28 ? wall : 60.f);
+    }
+  return img;
+}
+
+LongAxisBoundaryOptions options()
+{
+  LongAxisBoundaryOptions o;
+  o.rays.maxRadiusMm = 70;
+  o.rays.maxWallMm = 30;
+  return o;
+}
+
+} // namespace
+
+TEST(LongAxisBoundary, ADarkApexIsNotTakenForTheBase)
+{
+  // At end-systole the apical wall can look darker than the cut that finds the base (a
+  // phantom seed made the two base cuts cross there and the slice's curves a vector of
+  // negative size). The curves must still run from base to base round the apex.
+  // Rays from (60, 50) reach the base at v = 30 on both sides.
+  const ShortAxisBoundary b = longAxisBoundary(longAxisView(30, 180.f), {60, 50}, {0, 1}, 1.0, options());
+  ASSERT_GE(b.endo.points.size(), 8u);
+  ASSERT_GE(b.epi.points.size(), 8u);
+  double apexMost = 0;
+  for (const auto& p : b.endo.points)
+    apexMost = std::max(apexMost, p.y());
+  EXPECT_NEAR(apexMost, 90.0, 2.0); // the endocardium's apex, 20 px beyond (60, 70)
+  for (const auto& p : {b.endo.points.front(), b.endo.points.back()})
+    EXPECT_NEAR(p.y(), 30.0, 4.0) << "a base end at (" << p.x() << ", " << p.y() << ")";
+}
+
+TEST(LVCentre, ASliceWithoutAPoolIsLeftOutAndTheRestStayOnTheLine)
+{
+  // Six SA slices 10 mm apart along z; slice 2 has no candidate, slice 3 a decoy 50 px off
+  // the line as its best one and the true centre as its second.
+  std::vector<SliceGeometry> g(6);
+  for (int s = 0; s < 6; ++s)
+    g[s].origin = {0, 0, 10.0 * s};
+  std::vector<std::vector<BloodPoolCandidate>> c(6);
+  for (int s : {0, 1, 4, 5})
+    c[s] = {BloodPoolCandidate{{50.0 + 0.2 * s, 50}, 0, 1, 1, 1}};
+  c[3] = {BloodPoolCandidate{{90, 20}, 0, 1, 1, 0.9}, BloodPoolCandidate{{52, 50}, 0, 1, 1, 0.5}};
+  const auto centres = chooseLVCentres(c, g, {"A", "B", "C", "D", "E", "F"});
+  ASSERT_EQ(centres.size(), 6u);
+  EXPECT_FALSE(centres[2]);
+  ASSERT_TRUE(centres[3]);
+  EXPECT_NEAR(centres[3]->x(), 52, 1e-9);
+  EXPECT_THROW(chooseLVCentres({{}, {}}, {g[0], g[1]}, {"A", "B"}), Error);
+}
+
+TEST(MarkerTracking, ALostMarkerComesBackAtTheCrossingItsNeighboursCarryItTo)
+{
+  // An analytic grid (spacing 8 px) moved by (2.5, -1.5) px: three markers followed, one lost.
+  // Its neighbours' motion predicts it within a pixel; Newton takes it to its own crossing,
+  // not to a neighbour's (8 px away).
+  const int n = 96;
+  const double spacing = 8;
+  const Eigen::Vector2d shift(2.5, -1.5);
+  FloatImage img(n, n);
+  for (int v = 0; v < n; ++v)
+    for (int u = 0; u < n; ++u) {
+      double m = 100;
+      for (double a : {0.0, 90.0}) {
+        double ku, kv;
+        waveVector({spacing, a}, ku, kv);
+        m *= std::abs(std::sin(M_PI * (ku * (u - shift.x()) + kv * (v - shift.y()))));
+      }
+      img.at(u, v) = static_cast<float>(m + 50);
+    }
+  const std::vector<TagFamily> fam = {{spacing, 0.0}, {spacing, 90.0}};
+  const auto r = gaborTagResponses(img, fam, {});
+  std::vector<TrackedMarker> markers;
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(40, 40), Eigen::Vector2d(48, 40), Eigen::Vector2d(40, 48),
+                                   Eigen::Vector2d(48, 48)}) {
+    TrackedMarker m;
+    m.kind = "grid";
+    m.start = p;
+    m.p = p + shift;
+    markers.push_back(m);
+  }
+  markers[3].alive = false;
+  markers[3].p = markers[3].start; // lost before the grid moved
+  Contour2D endo, epi; // the myocardium: the ring between radii 5 and 45 about (44, 44)
+  for (int k = 0; k < 64; ++k) {
+    const Eigen::Vector2d d(std::cos(2 * M_PI * k / 64), std::sin(2 * M_PI * k / 64));
+    endo.points.push_back(Eigen::Vector2d(44, 44) + 5 * d);
+    epi.points.push_back(Eigen::Vector2d(44, 44) + 45 * d);
+  }
+  endo.closed = epi.closed = true;
+  recoverGridMarkers(markers, r[0], r[1], endo, epi, spacing, 0.3 * spacing);
+  ASSERT_TRUE(markers[3].alive);
+  EXPECT_LT((markers[3].p - (markers[3].start + shift)).norm(), 0.3);
+  // With its crossing held by a live marker (moving as the others do), it stays lost.
+  markers[3].alive = false;
+  markers[3].p = markers[3].start;
+  TrackedMarker holder = markers[0];
+  holder.start = markers[3].start + Eigen::Vector2d(0.2, 0.2);
+  holder.p = markers[3].start + shift;
+  markers.push_back(holder);
+  recoverGridMarkers(markers, r[0], r[1], endo, epi, spacing, 0.3 * spacing);
+  EXPECT_FALSE(markers[3].alive);
+}
