@@ -1,5 +1,7 @@
 #include "ItkImageFiles.h"
 
+#include "DirectionCosines.h"
+
 #include "tagmesh/segmentation/Error.h"
 #include "tagmesh/segmentation/LibraryMessages.h"
 
@@ -16,10 +18,13 @@
 #include <itkNiftiImageIO.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <sstream>
 
@@ -99,7 +104,94 @@ private:
   std::streambuf* saved_;
 };
 
-// A slice needs its position, orientation and two positive finite pixel spacings.
+// The trimmed text of the DICOM element (group, element); empty when absent.
+using DicomText = std::function<std::string(std::uint16_t, std::uint16_t)>;
+
+std::string tagName(std::uint16_t g, std::uint16_t e)
+{
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "(%04X,%04X)", g, e);
+  return buf;
+}
+
+// A whole, non-negative number (US or IS), or `fallback` when the element is absent or empty.
+long long wholeNumberTag(const std::string& file, const DicomText& value, std::uint16_t g, std::uint16_t e,
+                         const char* name, long long fallback)
+{
+  const std::string v = value(g, e);
+  if (v.empty())
+    return fallback;
+  char* end = nullptr;
+  errno = 0;
+  const long long n = std::strtoll(v.c_str(), &end, 10);
+  if (errno || n < 0 || end == v.c_str() || std::strspn(end, " ") != std::strlen(end))
+    throw Error(file + ": " + name + " " + tagName(g, e) + " '" + v + "' is not a whole non-negative number");
+  return n;
+}
+
+// Numbers of a multi-valued DS ("a\b\c"); NaN for a value that is not a number.
+std::vector<double> dicomNumbers(const std::string& text)
+{
+  std::vector<double> out;
+  std::stringstream s(text);
+  for (std::string item; std::getline(s, item, '\\');) {
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    out.push_back(end != item.c_str() && std::strspn(end, " ") == std::strlen(end) ? v : std::nan(""));
+  }
+  return out;
+}
+
+constexpr long long kMaxImageSide = 4096; // cardiac MR is at most 512 or so; 4096^2 x 16 bit is 32 MB a frame
+
+// The pixel format, before ITK sees it: GDCM prints lines of its own for a BitsAllocated it cannot
+// read, and TagMesh reads one grey 8- or 16-bit image per file. Returns BitsAllocated.
+long long checkDicomPixelFormat(const std::string& file, const DicomText& value)
+{
+  const long long bits = wholeNumberTag(file, value, 0x0028, 0x0100, "BitsAllocated", 0);
+  if (bits != 8 && bits != 16)
+    throw Error(file + ": BitsAllocated (0028,0100) is " + (bits ? std::to_string(bits) : "absent") +
+                ", expected 8 or 16");
+  const long long stored = wholeNumberTag(file, value, 0x0028, 0x0101, "BitsStored", bits);
+  if (stored < 1 || stored > bits)
+    throw Error(file + ": BitsStored (0028,0101) is " + std::to_string(stored) + ", expected 1 to BitsAllocated (" +
+                std::to_string(bits) + ")");
+  const long long samples = wholeNumberTag(file, value, 0x0028, 0x0002, "SamplesPerPixel", 1);
+  if (samples != 1)
+    throw Error(file + ": SamplesPerPixel (0028,0002) is " + std::to_string(samples) + ", expected 1 (a grey image)");
+  const long long frames = wholeNumberTag(file, value, 0x0028, 0x0008, "NumberOfFrames", 1);
+  if (frames != 1)
+    throw Error(file + ": NumberOfFrames (0028,0008) is " + std::to_string(frames) +
+                ", expected 1 (multi-frame DICOM is not supported: one image per file)");
+  return bits;
+}
+
+// The image size, before ITK sees it: GDCMImageIO::Read aborts the process (an assertion) when
+// Rows x Columns x BitsAllocated/8 is more than the pixel data holds, and a size beyond any MR
+// image would be allocated before anything is read. One grey sample of `bits` bits a pixel.
+void checkDicomImageSize(const std::string& file, const DicomText& value, long long bits, long long pixelBytes)
+{
+  long long side[2];
+  const std::pair<std::uint16_t, const char*> tags[2] = {{0x0010, "Rows"}, {0x0011, "Columns"}};
+  for (int k = 0; k < 2; ++k) {
+    side[k] = wholeNumberTag(file, value, 0x0028, tags[k].first, tags[k].second, 0);
+    if (side[k] < 1 || side[k] > kMaxImageSide)
+      throw Error(file + ": " + tags[k].second + " " + tagName(0x0028, tags[k].first) + " is " +
+                  (side[k] ? std::to_string(side[k]) : "absent") + ", expected 1 to " + std::to_string(kMaxImageSide));
+  }
+  const long long bytes = bits / 8;
+  const long long need = side[0] * side[1] * bytes;
+  if (pixelBytes >= 0 && pixelBytes < need)
+    throw Error(file + ": pixel data (7FE0,0010) holds " + std::to_string(pixelBytes) + " bytes, Rows x Columns x " +
+                "BitsAllocated/8 x SamplesPerPixel = " + std::to_string(side[0]) + " x " + std::to_string(side[1]) +
+                " x " + std::to_string(bytes) + " x 1 needs " + std::to_string(need) +
+                " (a truncated file, or wrong Rows (0028,0010) and Columns (0028,0011))");
+}
+
+// A slice needs its position, orientation (two unit, orthogonal direction cosines) and two
+// positive finite pixel spacings. The strings are checked before ITK reads them: GDCM replaces a
+// zero spacing by 1, a zero ImageOrientationPatient reaches us from ITK as a valid orientation,
+// and a NaN spacing makes ITK's index-to-physical inversion print VNL's SVD complaints on stderr.
 void checkDicomGeometryTags(const std::string& file, const std::string& position, const std::string& orientation,
                             const std::string& spacing)
 {
@@ -107,11 +199,49 @@ void checkDicomGeometryTags(const std::string& file, const std::string& position
     throw Error(file + ": missing ImagePositionPatient or ImageOrientationPatient");
   if (spacing.empty())
     throw Error(file + ": missing PixelSpacing");
-  char* end = nullptr;
-  const double a = std::strtod(spacing.c_str(), &end);
-  const double b = *end == '\\' ? std::strtod(end + 1, nullptr) : std::nan("");
-  if (!(std::isfinite(a) && std::isfinite(b) && a > 0 && b > 0))
+  const std::vector<double> s = dicomNumbers(spacing);
+  if (!(s.size() >= 2 && std::isfinite(s[0]) && std::isfinite(s[1]) && s[0] > 0 && s[1] > 0))
     throw Error(file + ": PixelSpacing (0028,0030) '" + spacing + "' is not two positive numbers");
+  const std::vector<double> o = dicomNumbers(orientation);
+  const std::string fault = o.size() == 6 ? directionCosinesFault(&o[0], &o[3]) : "not six numbers";
+  if (!fault.empty())
+    throw Error(file + ": ImageOrientationPatient (0020,0037) '" + orientation +
+                "' is not two unit, orthogonal direction cosines (" + fault + ")");
+}
+
+// Bytes the file holds for its pixel data; -1 when encapsulated (compressed: no plain length).
+long long pixelDataBytes(const std::string& file, const gdcm::DataSet& ds)
+{
+  const gdcm::Tag pixelData(0x7fe0, 0x0010);
+  // ITK fills an image without pixel data with zeros (GDCM only warns).
+  if (!ds.FindDataElement(pixelData))
+    throw Error(file + ": no pixel data (7FE0,0010)");
+  const gdcm::ByteValue* bytes = ds.GetDataElement(pixelData).GetByteValue();
+  if (!bytes)
+    return -1;
+  // GDCM may keep the declared length of a cut-off element: the file size bounds what it holds.
+  std::error_code ec;
+  const auto fileBytes = std::filesystem::file_size(file, ec);
+  const long long length = bytes->GetLength();
+  return ec ? length : std::min(length, static_cast<long long>(fileBytes));
+}
+
+// Everything ITK must not see, read with GDCM alone.
+void checkDicomHeader(const std::string& file)
+{
+  gdcm::Reader header;
+  header.SetFileName(file.c_str());
+  if (!header.Read())
+    throw Error(file + ": not a readable DICOM file (corrupt or truncated)");
+  const gdcm::DataSet& ds = header.GetFile().GetDataSet();
+  gdcm::StringFilter text;
+  text.SetFile(header.GetFile());
+  const DicomText value = [&](std::uint16_t g, std::uint16_t e) {
+    return ds.FindDataElement(gdcm::Tag(g, e)) ? trimDicom(text.ToString(gdcm::Tag(g, e))) : std::string();
+  };
+  const long long bits = checkDicomPixelFormat(file, value);
+  checkDicomImageSize(file, value, bits, pixelDataBytes(file, ds));
+  checkDicomGeometryTags(file, value(0x0020, 0x0032), value(0x0020, 0x0037), value(0x0028, 0x0030));
 }
 
 // NIfTI-1 (optionally gzipped) holds its 348-byte header and all its voxels. ITK's NIfTI
@@ -200,29 +330,7 @@ void writeDicomImage(const RawImage& image, const DicomTags& tags, const std::st
 
 RawImage readDicomImage(const std::string& file, DicomTags& tags)
 {
-  long long pixelBytes = -1, fileBytes = 0;
-  {
-    // ITK fills an image without pixel data with zeros (GDCM only warns): refuse it here.
-    gdcm::Reader header;
-    header.SetFileName(file.c_str());
-    fileBytes = static_cast<long long>(std::filesystem::file_size(file));
-    if (!header.Read())
-      throw Error(file + ": not a readable DICOM file (corrupt or truncated)");
-    const gdcm::DataSet& ds = header.GetFile().GetDataSet();
-    if (!ds.FindDataElement(gdcm::Tag(0x7fe0, 0x0010)))
-      throw Error(file + ": no pixel data (7FE0,0010)");
-    pixelBytes = ds.GetDataElement(gdcm::Tag(0x7fe0, 0x0010)).GetByteValue()
-                     ? static_cast<long long>(ds.GetDataElement(gdcm::Tag(0x7fe0, 0x0010)).GetByteValue()->GetLength())
-                     : -1; // encapsulated (compressed) pixel data: no plain length to check
-    // Check the geometry tags before ITK sees them: GDCM replaces a zero spacing by 1, and a NaN
-    // spacing makes ITK's index-to-physical inversion print VNL's SVD complaints on stderr.
-    gdcm::StringFilter text;
-    text.SetFile(header.GetFile());
-    const auto value = [&](std::uint16_t g, std::uint16_t e) {
-      return ds.FindDataElement(gdcm::Tag(g, e)) ? trimDicom(text.ToString(gdcm::Tag(g, e))) : std::string();
-    };
-    checkDicomGeometryTags(file, value(0x0020, 0x0032), value(0x0020, 0x0037), value(0x0028, 0x0030));
-  }
+  checkDicomHeader(file);
   auto io = itk::GDCMImageIO::New();
   auto reader = itk::ImageFileReader<itk::Image<std::uint16_t, 3>>::New();
   reader->SetImageIO(io);
@@ -240,14 +348,7 @@ RawImage readDicomImage(const std::string& file, DicomTags& tags)
     if (itk::ExposeMetaData<std::string>(dict, it->first, v))
       tags[it->first] = trimDicom(v);
   }
-  RawImage raw = fromItk<3>(reader->GetOutput());
-  const auto bits = tags.find("0028|0100");
-  const long long bytesPerPixel = bits != tags.end() ? std::max(1, std::atoi(bits->second.c_str()) / 8) : 2;
-  const long long expected = static_cast<long long>(raw.size[0] * raw.size[1] * raw.size[2]) * bytesPerPixel;
-  if ((pixelBytes >= 0 && pixelBytes < expected) || (pixelBytes >= 0 && fileBytes < expected))
-    throw Error(file + ": pixel data truncated (" + std::to_string(std::min(pixelBytes, fileBytes)) + " of " +
-                std::to_string(expected) + " bytes)");
-  return raw;
+  return fromItk<3>(reader->GetOutput());
 }
 
 bool isDicomFile(const std::string& file) { return itk::GDCMImageIO::New()->CanReadFile(file.c_str()); }

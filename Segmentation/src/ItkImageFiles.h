@@ -22,7 +22,9 @@ using DicomTags = std::map<std::string, std::string>; ///< "gggg|eeee" -> value
 /// One 2D image (size[2] == 1) as a DICOM file with the given tags (UIDs kept as given).
 void writeDicomImage(const RawImage& image, const DicomTags& tags, const std::string& file);
 /// Reads one DICOM image; `tags` receives every string tag of the file. Refuses, before ITK reads
-/// it, a file without pixel data, position, orientation or two positive finite pixel spacings.
+/// it, a file that is not one grey 8- or 16-bit image of at most 4096 x 4096 pixels, whose pixel
+/// data is shorter than its Rows x Columns say, or without position, two unit orthogonal
+/// direction cosines or two positive finite pixel spacings.
 RawImage readDicomImage(const std::string& file, DicomTags& tags);
 bool isDicomFile(const std::string& file);
 

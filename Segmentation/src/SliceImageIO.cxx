@@ -161,6 +161,21 @@ void writeDicomSeries(const SliceImage& image, const DicomIdentity& id, const fs
 
 namespace {
 
+// Frames sorted by (TriggerTime, InstanceNumber): two equal neighbours are two files of one image
+// (a copy, a second export), which would be taken as two frames of the cycle. Studies without
+// TriggerTime (all 0) are told apart, and ordered, by InstanceNumber alone.
+void refuseDuplicateFrames(const std::vector<DicomFrame>& frames)
+{
+  for (std::size_t k = 1; k < frames.size(); ++k) {
+    const DicomFrame& a = frames[k - 1];
+    const DicomFrame& b = frames[k];
+    if (a.triggerTime == b.triggerTime && a.instance == b.instance)
+      throw Error(a.file.string() + " and " + b.file.string() + ": the same TriggerTime (0018,1060) " +
+                  fmt(a.triggerTime) + " and InstanceNumber (0020,0013) " + std::to_string(a.instance) +
+                  " at one slice position of one series, expected one file per frame");
+  }
+}
+
 // One slice through the cycle from frames of one series at one position.
 SliceImage assembleSlice(std::vector<DicomFrame> frames)
 {
@@ -179,6 +194,7 @@ SliceImage assembleSlice(std::vector<DicomFrame> frames)
   std::stable_sort(frames.begin(), frames.end(), [](const DicomFrame& a, const DicomFrame& b) {
     return a.triggerTime != b.triggerTime ? a.triggerTime < b.triggerTime : a.instance < b.instance;
   });
+  refuseDuplicateFrames(frames);
   SliceImage out;
   out.geometry = first.geometry;
   for (auto& f : frames) {

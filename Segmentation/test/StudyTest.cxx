@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
+#include <vector>
 
 namespace fs = std::filesystem;
 using namespace tagmesh;
@@ -79,4 +81,35 @@ TEST(Study, BadInputNamesTheProblem)
   const std::string e = errorOf([&] { loadStudy(mixed); });
   EXPECT_NE(e.find("IM_0009.dcm"), std::string::npos) << e;
   EXPECT_NE(e.find("differs"), std::string::npos) << e;
+}
+
+// Some scanners leave TriggerTime out (all frames 0): InstanceNumber orders the frames. Two files
+// of one frame (a copy, a second export) share both and are refused, naming the two files.
+TEST(Study, FramesWithoutTriggerTimeAreOrderedByInstanceAndDuplicatesRefused)
+{
+  SliceImage a = readDicomSeries(kStudy / "dicom/SA04");
+  a.frames.resize(3);
+  a.triggerTimes.assign(3, 0.0);
+  DicomIdentity id;
+  id.studyUid = "1.2.3";
+  id.seriesUid = "1.2.3.4";
+  id.frameOfReferenceUid = "1.2.3.5";
+  const fs::path dir = test::tempDir("study-no-trigger-time");
+  writeDicomSeries(a, id, dir);
+  // File names in the reverse order of the frames: the order must come from InstanceNumber.
+  fs::rename(dir / "IM_0001.dcm", dir / "IM_0009.dcm");
+  fs::rename(dir / "IM_0003.dcm", dir / "IM_0001.dcm");
+  fs::rename(dir / "IM_0009.dcm", dir / "IM_0003.dcm");
+  EXPECT_EQ(readDicomSeries(dir).frames, a.frames);
+  ASSERT_EQ(loadStudy(dir).slices.size(), 1u);
+  EXPECT_EQ(loadStudy(dir).slices[0].image.frames, a.frames);
+
+  fs::copy_file(dir / "IM_0002.dcm", dir / "IM_0004.dcm");
+  for (const auto& read : std::vector<std::function<void()>>{[&] { readDicomSeries(dir); }, [&] { loadStudy(dir); }}) {
+    const std::string e = errorOf(read);
+    EXPECT_NE(e.find((dir / "IM_0002.dcm").string() + " and " + (dir / "IM_0004.dcm").string() + ": "),
+              std::string::npos)
+        << e;
+    EXPECT_NE(e.find("the same TriggerTime (0018,1060) 0 and InstanceNumber (0020,0013) 2"), std::string::npos) << e;
+  }
 }

@@ -169,4 +169,15 @@ TEST(SliceGeometry, PixelAndPatientCoordinatesAreInverse)
   EXPECT_NEAR(p[2], 3.0, 1e-12);
   g.columnSpacing = 0;
   EXPECT_NE(errorOf([&] { validateSliceGeometry(g, "img"); }).find("spacing"), std::string::npos);
+  g.columnSpacing = 1.5;
+  EXPECT_EQ(errorOf([&] { validateSliceGeometry(g, "img"); }), "");
+  // Direction cosines: unit and orthogonal within 1e-3 (scanners round them), not beyond.
+  g.columnDirection = Eigen::Vector3d(0, 0.0004, -1);
+  EXPECT_EQ(errorOf([&] { validateSliceGeometry(g, "img"); }), "");
+  g.columnDirection = Eigen::Vector3d(0.5, 0, -1).normalized();
+  const std::string e = errorOf([&] { validateSliceGeometry(g, "img"); });
+  EXPECT_NE(e.find("img: image orientation is not two unit, orthogonal direction cosines"), std::string::npos) << e;
+  EXPECT_NE(e.find("row.column 0.316228"), std::string::npos) << e;
+  g.rowDirection = g.columnDirection = Eigen::Vector3d::Zero();
+  EXPECT_NE(errorOf([&] { validateSliceGeometry(g, "img"); }).find("|row| 0, |column| 0"), std::string::npos);
 }

@@ -409,6 +409,32 @@ std::vector<Case> makeCases()
         const std::string s = read(d / "SA01/IM_0002.dcm");
         write(d / "SA01/IM_0002.dcm", s.substr(0, s.size() / 2));
       }));
+  // Hostile headers, refused before ITK reads the file (it aborts on a size the pixel data
+  // cannot hold, and prints lines of its own for a bit depth it cannot read).
+  const auto header = [dicom](std::string edits) {
+    return dicom([edits](auto d) { dcmodify(edits, d / "SA01/IM_0001.dcm"); });
+  };
+  add("dicom_huge_rows_columns", dc, "SA01/IM_0001.dcm: Rows (0028,0010) is 60000, expected 1 to 4096",
+      header("-m \"(0028,0010)=60000\" -m \"(0028,0011)=60000\""));
+  add("dicom_pixel_data_short", dc, "SA01/IM_0001.dcm: pixel data (7FE0,0010) holds 18432 bytes",
+      header("-m \"(0028,0010)=1000\" -m \"(0028,0011)=1000\""));
+  add("dicom_zero_orientation", dc, "SA01/IM_0001.dcm: ImageOrientationPatient (0020,0037) '0\\0\\0\\0\\0\\0'",
+      header("-m \"(0020,0037)=0\\\\0\\\\0\\\\0\\\\0\\\\0\""));
+  add("dicom_skewed_orientation", dc, "SA01/IM_0001.dcm: ImageOrientationPatient (0020,0037)",
+      header("-m \"(0020,0037)=1\\\\0\\\\0\\\\0.5\\\\0.5\\\\0\""));
+  add("dicom_bits_allocated_7", dc, "SA01/IM_0001.dcm: BitsAllocated (0028,0100) is 7, expected 8 or 16",
+      header("-m \"(0028,0100)=7\""));
+  add("dicom_bits_stored_above_allocated", dc, "SA01/IM_0001.dcm: BitsStored (0028,0101) is 17",
+      header("-m \"(0028,0101)=17\""));
+  add("dicom_three_samples_per_pixel", dc, "SA01/IM_0001.dcm: SamplesPerPixel (0028,0002) is 3",
+      header("-m \"(0028,0002)=3\""));
+  // Every file of a series one image: the same InstanceNumber and TriggerTime (taken as frames
+  // of the cycle before).
+  add("dicom_duplicate_frames", dc, "SA01/IM_0002.dcm: the same TriggerTime (0018,1060) 0 and InstanceNumber (0020,0013) 1",
+      dicom([](auto d) {
+        for (const auto& f : fs::directory_iterator(d / "SA01"))
+          dcmodify("-m \"(0020,0013)=1\" -m \"(0018,1060)=0\"", f.path());
+      }));
 
   // ---- tetrahedral meshes and regions (deform-volume) ----
   const std::string dv = "deform-volume --mesh {case}/t.vtu --handle 4 4 4 7 7 7 --move 0 0 1 -o {out}";

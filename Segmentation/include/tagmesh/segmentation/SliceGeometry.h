@@ -33,7 +33,7 @@ struct SliceGeometry {
 };
 
 /// Throws Error (naming `what`) unless sizes and spacings are positive and finite and the
-/// directions orthonormal within 1e-4.
+/// directions unit and orthogonal within 1e-3 (GDCM's tolerance, as for DICOM orientation strings).
 void validateSliceGeometry(const SliceGeometry& g, const std::string& what);
 
 } // namespace tagmesh

@@ -28,7 +28,8 @@ struct DicomIdentity {
 void writeDicomSeries(const SliceImage& image, const DicomIdentity& id, const std::filesystem::path& dir);
 
 /// Reads every DICOM file in `dir` as one slice series, frames ordered by TriggerTime, then
-/// InstanceNumber. Throws Error for no images, mixed series or sizes, missing geometry.
+/// InstanceNumber. Throws Error for no images, mixed series or sizes, missing geometry, two
+/// files of one frame (the same TriggerTime and InstanceNumber).
 SliceImage readDicomSeries(const std::filesystem::path& dir);
 
 struct NamedSlice {
@@ -39,7 +40,7 @@ struct NamedSlice {
 /// Reads every DICOM file under `dir` (recursively) and groups them into slices by
 /// SeriesInstanceUID and ImagePositionPatient; frames ordered by TriggerTime, then
 /// InstanceNumber; slices in SeriesNumber order. Throws Error for no images, mixed sizes
-/// within a series or missing geometry, naming the file.
+/// within a series, missing geometry or two files of one frame, naming the file.
 std::vector<NamedSlice> readDicomFolder(const std::filesystem::path& dir);
 
 /// Writes a 2D+t image (x, y, 1 slice, t) as NIfTI (.nii, .nii.gz) or MetaImage (.mha);
