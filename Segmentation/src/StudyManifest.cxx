@@ -57,6 +57,23 @@ int wholeNumberField(const json& j, const char* key, const std::string& where, i
   return static_cast<int>(d);
 }
 
+// A manifest comes from elsewhere (a shared or downloaded study): its image paths stay inside the
+// folder holding it, so that a study.json cannot make TagMesh read any file of the machine (and
+// report on it). Judged on the text, lexically: a study folder may hold symbolic links to where
+// its images are stored, and what a link points to is the folder owner's choice.
+void refuseOutsideStudy(const std::string& value, const char* key, const std::string& where, const fs::path& dir)
+{
+  const fs::path p(value);
+  const std::string folder = (dir.empty() ? fs::path(".") : dir).string();
+  if (p.is_absolute())
+    throw Error(where + ": field \"" + key + "\" is the absolute path \"" + value +
+                "\", expected a path relative to the folder of study.json (" + folder + ")");
+  const fs::path normal = p.lexically_normal();
+  if (!normal.empty() && *normal.begin() == "..")
+    throw Error(where + ": field \"" + key + "\" is \"" + value + "\", which leads outside the folder of study.json (" +
+                folder + "), expected a path inside it");
+}
+
 } // namespace
 
 StudyManifest readStudyManifest(const fs::path& pathIn)
@@ -97,6 +114,8 @@ StudyManifest readStudyManifest(const fs::path& pathIn)
     sl.dicom = field<std::string>(js, "dicom", w, "", false);
     if (sl.file.empty() && sl.dicom.empty())
       throw Error(w + ": needs \"file\" (NIfTI/MHA) or \"dicom\" (folder)");
+    refuseOutsideStudy(sl.file, "file", w, dir);
+    refuseOutsideStudy(sl.dicom, "dicom", w, dir);
     if (!sl.file.empty() && !fs::exists(dir / sl.file, ec))
       throw Error(w + ": file " + (dir / sl.file).string() + " does not exist");
     if (!sl.dicom.empty() && !fs::is_directory(dir / sl.dicom, ec))

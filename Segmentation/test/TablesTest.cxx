@@ -131,6 +131,34 @@ TEST(StudyManifest, RoundTripAndFieldErrors)
   EXPECT_NE(errorOf([&] { readStudyManifest(dir); }).find("not valid JSON"), std::string::npos);
 }
 
+TEST(StudyManifest, ImagePathsStayInsideTheStudyFolder)
+{
+  const fs::path dir = temp("study-paths");
+  fs::create_directories(dir / "nifti");
+  std::ofstream(dir / "nifti/SA01.nii.gz") << "x";
+  const auto manifest = [&](const std::string& image) {
+    std::ofstream(dir / "study.json") << R"({"slices":[{"name":"SA01","role":"SA",)" << image << "}]}";
+  };
+  // Refused before anything outside is looked at, naming the field, the path and why.
+  struct Bad {
+    const char* key;
+    const char* path;
+    const char* why;
+  };
+  for (const Bad& bad : {Bad{"file", "../../../../etc/passwd", "leads outside"}, Bad{"dicom", "dicom/../../etc", "leads outside"},
+                         Bad{"file", "nifti/./../../x.nii", "leads outside"}, Bad{"file", "/etc/passwd", "absolute path"},
+                         Bad{"dicom", "/tmp", "absolute path"}}) {
+    manifest(std::string("\"") + bad.key + "\":\"" + bad.path + "\"");
+    const std::string e = errorOf([&] { readStudyManifest(dir); });
+    EXPECT_NE(e.find("slices[0]: field \"" + std::string(bad.key) + "\""), std::string::npos) << e;
+    EXPECT_NE(e.find(std::string("\"") + bad.path + "\""), std::string::npos) << e;
+    EXPECT_NE(e.find(bad.why), std::string::npos) << e;
+  }
+  // Down and back up again stays inside.
+  manifest(R"("file":"nifti/../nifti/./SA01.nii.gz")");
+  EXPECT_EQ(readStudyManifest(dir).slices.at(0).file, "nifti/../nifti/./SA01.nii.gz");
+}
+
 TEST(OutputStage, NothingAppearsUnlessCommitted)
 {
   const fs::path out = temp("stage-out");

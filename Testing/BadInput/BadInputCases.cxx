@@ -366,6 +366,14 @@ std::vector<Case> makeCases()
   });
   add("study_nifti_wrong_frames", "segment {case}/s -o {out}", "frames",
       manifest([replace](std::string& m) { replace(m, "\"frames\": 3", "\"frames\": 5"); }));
+  // Image paths of study.json stay inside its folder (it would read any file of the machine).
+  add("study_manifest_path_outside", "segment {case}/s -o {out}",
+      "slices[1]: field \"file\" is \"../../../../etc/passwd\", which leads outside the folder of study.json",
+      manifest([replace](std::string& m) { replace(m, "\"nifti/SA02.nii.gz\"", "\"../../../../etc/passwd\""); }));
+  add("study_manifest_dicom_outside", "segment {case}/s -o {out}", "slices[0]: field \"dicom\" is \"dicom/../../../etc\"",
+      manifest([replace](std::string& m) { replace(m, "\"dicom/SA01\"", "\"dicom/../../../etc\""); }));
+  add("study_manifest_absolute_path", "segment {case}/s -o {out}", "field \"file\" is the absolute path \"/etc/passwd\"",
+      manifest([replace](std::string& m) { replace(m, "\"nifti/SA01.nii.gz\"", "\"/etc/passwd\""); }));
   add("study_folder_without_images", "segment {case}/s -o {out}", "s", [](auto d, auto) {
     write(d / "s/readme.txt", "notes\n");
     write(d / "s/table.csv", "a,b\n1,2\n");
