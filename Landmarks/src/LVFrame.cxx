@@ -78,8 +78,12 @@ LVFrame imageLVFrame(const std::vector<SliceContours>& slices, const std::option
     centres.push_back(loopCentroid(c));
     areas.push_back(enclosedArea(c, s.normal));
   }
-  if (sa.empty())
-    throw Error("contours: no short-axis slice, so no LV axis");
+  if (sa.empty()) {
+    std::string names;
+    for (const SliceContours* s : la)
+      names += (names.empty() ? "" : ", ") + s->slice;
+    throw Error("contours: no short-axis slice, so no LV axis (long-axis: " + names + ")");
+  }
   LVFrame f;
   Eigen::Vector3d mean;
   Eigen::Vector3d axis = principalDirection(centres, mean);

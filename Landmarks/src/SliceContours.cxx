@@ -28,6 +28,18 @@ Eigen::MatrixX3d toMatrix(std::vector<const ContourPoint*> pts, const std::strin
   return P;
 }
 
+// Its ends lie farther apart than 5 median steps (the gap rule of contours drawn as pieces).
+bool isOpenCurve(const Eigen::MatrixX3d& P)
+{
+  if (P.rows() < 3)
+    return false;
+  std::vector<double> steps;
+  for (Eigen::Index i = 1; i < P.rows(); ++i)
+    steps.push_back((P.row(i) - P.row(i - 1)).norm());
+  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+  return (P.row(P.rows() - 1) - P.row(0)).norm() > 5 * steps[steps.size() / 2];
+}
+
 } // namespace
 
 std::vector<SliceContours> groupSliceContours(const std::vector<ContourPoint>& points, int frame,
@@ -78,11 +90,14 @@ std::vector<SliceContours> groupSliceContours(const std::vector<ContourPoint>& p
       bestCount = c;
     }
   }
+  // When all planes are parallel, geometry cannot tell: a slice whose endocardium is an open
+  // curve (a U from base to base) is long-axis.
+  const bool oneGroup = bestCount == out.size();
   for (auto& s : out) {
     const auto it = roles.find(s.slice);
+    const bool parallel = std::abs(s.normal.dot(out[best].normal)) > std::cos(20.0 * M_PI / 180.0);
     s.role = it != roles.end() ? it->second
-                               : (std::abs(s.normal.dot(out[best].normal)) > std::cos(20.0 * M_PI / 180.0) ? SliceRole::SA
-                                                                                                           : SliceRole::LA);
+                               : (parallel && !(oneGroup && isOpenCurve(s.endo)) ? SliceRole::SA : SliceRole::LA);
   }
   return out;
 }

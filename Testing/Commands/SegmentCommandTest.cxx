@@ -87,6 +87,7 @@ TEST(SegmentCommand, ALocaliserAndAnRVViewAreLeftOutAndReported)
   // misses the LV axis (as an RV view does). Both are left out and named in
   // segmentation.json; the rest is segmented as before.
   const fs::path dir = test::tempDir("segment-left-out");
+  fs::create_directories(dir);
   fs::copy(fs::path(TAGMESH_SOURCE_DIR) / "ExampleData/study/dicom", dir / "dicom", fs::copy_options::recursive);
   fs::create_directories(dir / "dicom/LOC");
   fs::copy(dir / "dicom/SA04/IM_0001.dcm", dir / "dicom/LOC/IM_0001.dcm");
