@@ -12,11 +12,15 @@ namespace tagmesh::app {
 void addPhantomCommand(CLI::App& app, const GlobalOptions& global)
 {
   auto* cmd = app.add_subcommand("phantom", "Write a synthetic tagged cardiac MRI study with its ground truth\n"
-                                            "Example: tagmesh phantom -o study --seed 7 --snr 15");
+                                            "Example: tagmesh phantom -o study --seed 7 --snr 15\n"
+                                            "         tagmesh phantom -o hard --realism high --matrix 192 156");
   struct Args {
     std::string out;
     phantom::PhantomOptions o;
     bool noTags = false;
+    std::vector<int> matrix{144};
+    std::string contrast = "tagged", realism = "none";
+    double baseDescent = 10;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("-o,--output", args->out, "Output folder (created; files inside are replaced)")->required();
@@ -30,13 +34,49 @@ void addPhantomCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("--slice-thickness", args->o.sliceThickness, "Slice thickness, mm")->capture_default_str();
   cmd->add_option("--slice-gap", args->o.sliceGap, "Distance between SA slice centres, mm")->capture_default_str();
   cmd->add_option("--pixel-size", args->o.pixelSize, "In-plane pixel size, mm")->capture_default_str();
-  cmd->add_option("--matrix", args->o.matrix, "Image size in pixels (square)")->capture_default_str();
+  cmd->add_option("--matrix", args->matrix, "Image columns [and rows], pixels (one value: square)")
+      ->expected(1, 2)
+      ->capture_default_str();
   cmd->add_option("--rr", args->o.rrInterval, "RR interval, ms")->capture_default_str();
   cmd->add_option("--variation", args->o.variation, "Non-rigid subject variation (0 = generic shape)")
       ->capture_default_str();
   cmd->add_flag("--no-tags", args->noTags, "Untagged cine images");
-  cmd->callback([args, &global]() {
+  // Realism (docs/phantom.md, "Realism options"); --realism high turns on all but --contrast.
+  cmd->add_option("--realism", args->realism, "Preset: none, or high (every realism option at its preset value "
+                                              "unless given)")
+      ->check(CLI::IsMember({"none", "high"}))
+      ->capture_default_str();
+  cmd->add_option("--misregistration", args->o.misregistration,
+                  "Breath-hold misregistration: each slice's heart shifted in-plane by up to this, mm [high: 5]")
+      ->capture_default_str();
+  cmd->add_option("--coil-bias", args->o.coilBias, "Coil sensitivity within 1 +/- this over the field of view [high: 0.4]")
+      ->capture_default_str();
+  cmd->add_flag("--papillary,!--no-papillary", args->o.papillary, "Papillary muscles and trabeculae [high: on]");
+  cmd->add_option("--epicardial-fat", args->o.epicardialFat,
+                  "Epicardial fat up to this thick (AV and interventricular grooves), mm [high: 6]")
+      ->capture_default_str();
+  cmd->add_option("--contrast", args->contrast, "tagged, or cine (untagged bSSFP, implies --no-tags)")
+      ->check(CLI::IsMember({"tagged", "cine"}))
+      ->capture_default_str();
+  cmd->add_flag("--small-heart,!--no-small-heart", args->o.smallHeart,
+                "Small heart with thick walls, apical cavity nearly closed at ES [high: on]");
+  cmd->add_option("--blood-washout-frames", args->o.bloodWashoutFrames,
+                  "Blood tags gone within this many frames, bent by flow (0: 60 ms fade) [high: 3]")
+      ->capture_default_str();
+  auto* descent = cmd->add_option("--base-descent", args->baseDescent,
+                                  "Base moves this far towards the apex at ES, mm (default: 15 % shortening) [high: 10]");
+  cmd->callback([args, &global, cmd, descent]() {
     args->o.tags = !args->noTags;
+    args->o.matrix = args->matrix.at(0);
+    args->o.matrixRows = args->matrix.size() > 1 ? args->matrix[1] : 0;
+    args->o.contrast = phantom::parseContrast(args->contrast);
+    if (descent->count() > 0)
+      args->o.baseDescent = args->baseDescent;
+    if (args->realism == "high")
+      phantom::applyRealismHigh(args->o, [cmd](const std::string& flag) {
+        const CLI::Option* opt = cmd->get_option_no_throw(flag); // also holds the --no- form
+        return opt != nullptr && opt->count() > 0;
+      });
     ProgressBar bar(global.quiet);
     const auto sum = phantom::writePhantomStudy(args->o, args->out,
                                                 [&bar](const std::string& s, double f) { bar.update(s, f); });

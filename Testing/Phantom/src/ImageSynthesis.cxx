@@ -29,10 +29,11 @@ std::vector<double> renderSignal(const Anatomy& anatomy, const ImagingPlan& plan
   return out;
 }
 
-std::vector<std::uint16_t> addNoiseAndQuantize(const std::vector<double>& signal, double snr, std::uint64_t seed)
+std::vector<std::uint16_t> addNoiseAndQuantize(const std::vector<double>& signal, double snr, std::uint64_t seed,
+                                               Contrast contrast)
 {
   Random rng(seed);
-  const double sigma = tissueSignal(Tissue::Myocardium).signal / snr;
+  const double sigma = tissueSignal(Tissue::Myocardium, contrast).signal / snr;
   std::vector<std::uint16_t> out(signal.size());
   for (std::size_t i = 0; i < signal.size(); ++i) {
     const double re = signal[i] + sigma * rng.normal();

@@ -1,5 +1,7 @@
 #include "tagmesh/phantom/ImagingPlan.h"
 
+#include "tagmesh/phantom/Random.h"
+
 #include <cmath>
 #include <cstdio>
 
@@ -19,13 +21,14 @@ SliceGeometry centredGeometry(const Eigen::Vector3d& centre, const Eigen::Vector
                               const PhantomOptions& o)
 {
   SliceGeometry g;
-  g.columns = g.rows = o.matrix;
+  g.columns = o.matrix;
+  g.rows = o.rows();
   g.columnSpacing = g.rowSpacing = o.pixelSize;
   g.thickness = o.sliceThickness;
   g.rowDirection = eu;
   g.columnDirection = ev;
-  const double half = 0.5 * (o.matrix - 1) * o.pixelSize;
-  g.origin = centre - half * eu - half * ev;
+  const double halfU = 0.5 * (g.columns - 1) * o.pixelSize, halfV = 0.5 * (g.rows - 1) * o.pixelSize;
+  g.origin = centre - halfU * eu - halfV * ev;
   return g;
 }
 
@@ -64,7 +67,7 @@ ImagingPlan planImaging(const SubjectHeart& h, const PhantomOptions& o)
       f.normal = -std::sin(t) * eu + std::cos(t) * ev; // lines run along cos t eu + sin t ev
       s.tags.push_back(f);
     }
-    if (!o.tags)
+    if (!o.tagged())
       s.tags.clear();
     plan.slices.push_back(s);
   }
@@ -82,7 +85,7 @@ ImagingPlan planImaging(const SubjectHeart& h, const PhantomOptions& o)
     s.name = sliceName("LA", k);
     s.role = SliceRole::LA;
     s.geometry = centredGeometry(c, lu, lv, o);
-    if (o.tags) {
+    if (o.tagged()) {
       TagFamily f;
       f.angleDeg = 0.0; // tag planes perpendicular to the long axis appear as rows
       f.normal = a;
@@ -90,7 +93,18 @@ ImagingPlan planImaging(const SubjectHeart& h, const PhantomOptions& o)
     }
     plan.slices.push_back(s);
   }
+  if (o.misregistration > 0)
+    for (std::size_t k = 0; k < plan.slices.size(); ++k)
+      plan.slices[k].heartShift =
+          breathHoldShift(o.seed, static_cast<int>(k), plan.slices[k].geometry, o.misregistration);
   return plan;
+}
+
+Eigen::Vector3d breathHoldShift(std::uint64_t seed, int index, const SliceGeometry& g, double maxMm)
+{
+  Random rng(hashSeed(seed, 0xb4ea7401, static_cast<std::uint64_t>(index)));
+  const double length = rng.uniform(0, maxMm), angle = rng.uniform(0, 2 * M_PI);
+  return length * (std::cos(angle) * g.rowDirection + std::sin(angle) * g.columnDirection);
 }
 
 } // namespace tagmesh::phantom

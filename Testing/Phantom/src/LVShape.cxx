@@ -35,4 +35,14 @@ LVShape::Region LVShape::classify(double r, double z) const
   return Region::Outside;
 }
 
+LVShape LVShape::small()
+{
+  // Searched over subject scale 0.97-1.07, axial stretch 0.95-1.05 and both base descents
+  // (docs/phantom.md): the apical SA slice's cavity stays 13-21 mm across at ED.
+  LVShape s;
+  s.endo = {66.0, 16.0, -12.0}; // apex 78 mm below the base
+  s.epi = {65.0, 30.0, -24.0};  // apex 89 mm below the base: 11 mm apical wall
+  return s;
+}
+
 } // namespace tagmesh::phantom

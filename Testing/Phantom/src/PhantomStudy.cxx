@@ -3,6 +3,7 @@
 #include "tagmesh/deformation/MeshIO.h"
 #include "tagmesh/deformation/MeshMeasures.h"
 #include "tagmesh/phantom/Anatomy.h"
+#include "tagmesh/phantom/CoilBias.h"
 #include "tagmesh/phantom/ImageSynthesis.h"
 #include "tagmesh/phantom/ImagingPlan.h"
 #include "tagmesh/phantom/Random.h"
@@ -25,6 +26,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -40,7 +42,7 @@ std::string uid(std::uint64_t seed, std::uint64_t what, std::uint64_t index = 0)
 
 /// Renders every slice frame, in parallel over frames; deterministic (one RNG per image).
 std::vector<SliceImage> renderImages(const Anatomy& anatomy, const ImagingPlan& plan, const PhantomOptions& o,
-                                     const Progress& progress)
+                                     const std::optional<CoilField>& coil, const Progress& progress)
 {
   std::vector<SliceImage> images(plan.slices.size());
   for (std::size_t s = 0; s < plan.slices.size(); ++s) {
@@ -54,8 +56,10 @@ std::vector<SliceImage> renderImages(const Anatomy& anatomy, const ImagingPlan& 
     for (int job; (job = next++) < total;) {
       const int s = job / static_cast<int>(plan.triggerTimes.size());
       const int f = job % static_cast<int>(plan.triggerTimes.size());
-      const auto signal = renderSignal(anatomy, plan, plan.slices[s], plan.triggerTimes[f]);
-      images[s].frames[f] = addNoiseAndQuantize(signal, o.snr, hashSeed(o.seed, 0x1ae6e + s, f));
+      auto signal = renderSignal(anatomy, plan, plan.slices[s], plan.triggerTimes[f]);
+      if (coil)
+        applyCoilField(*coil, plan.slices[s].geometry, signal);
+      images[s].frames[f] = addNoiseAndQuantize(signal, o.snr, hashSeed(o.seed, 0x1ae6e + s, f), o.contrast);
       const int d = ++done;
       if (reporter && progress)
         progress("rendering slices", static_cast<double>(d) / total);
@@ -71,8 +75,38 @@ std::vector<SliceImage> renderImages(const Anatomy& anatomy, const ImagingPlan& 
   return images;
 }
 
+/// Realism entries of subject.json, each only when its option is on (the plain file stays as it was).
+std::string realismJson(const SubjectHeart& h, const ImagingPlan& plan, const PhantomOptions& o,
+                        const std::optional<CoilField>& coil)
+{
+  auto vec = [](const Eigen::Vector3d& v) {
+    return "[" + formatNumber(v[0]) + ", " + formatNumber(v[1]) + ", " + formatNumber(v[2]) + "]";
+  };
+  std::ostringstream j;
+  if (o.misregistration > 0) {
+    j << "  \"slice_shifts_mm\": {";
+    for (std::size_t s = 0; s < plan.slices.size(); ++s)
+      j << (s ? ", " : "") << "\"" << plan.slices[s].name << "\": " << vec(plan.slices[s].heartShift);
+    j << "},\n";
+  }
+  if (o.smallHeart) {
+    auto sph = [](const Spheroid& s) {
+      return "{\"a\": " + formatNumber(s.a, 3) + ", \"b\": " + formatNumber(s.b, 3) + ", \"zc\": " + formatNumber(s.zc, 3) + "}";
+    };
+    j << "  \"lv_shape\": {\"endo\": " << sph(h.shape.endo) << ", \"epi\": " << sph(h.shape.epi)
+      << ", \"ejection_fraction_target\": " << formatNumber(h.ejectionFraction, 3)
+      << ", \"apical_squeeze\": " << formatNumber(h.apicalSqueeze, 3) << "},\n";
+  }
+  if (coil)
+    j << "  \"coil_field\": {\"fraction\": " << formatNumber(coil->fraction, 4) << ", \"centre\": " << vec(coil->centre)
+      << ", \"gradient\": " << vec(coil->gradient) << ", \"axis\": " << vec(coil->axis)
+      << ", \"alpha\": " << formatNumber(coil->alpha, 6) << ", \"scale_mm\": " << formatNumber(coil->scale, 3)
+      << ", \"p_min\": " << formatNumber(coil->pMin, 9) << ", \"p_max\": " << formatNumber(coil->pMax, 9) << "},\n";
+  return j.str();
+}
+
 std::string subjectJson(const SubjectHeart& h, const ImagingPlan& plan, const std::vector<double>& cavityMl,
-                        double myoMl)
+                        double myoMl, const std::string& realism)
 {
   std::ostringstream j;
   auto vec = [](const Eigen::Vector3d& v) {
@@ -103,7 +137,7 @@ std::string subjectJson(const SubjectHeart& h, const ImagingPlan& plan, const st
     << ", \"twist_apex_deg\": " << formatNumber(h.twistApexDeg, 3) << ", \"twist_base_deg\": "
     << formatNumber(h.twistBaseDeg, 3) << ", \"end_systole_ms\": " << formatNumber(h.endSystole * h.rrInterval, 3)
     << "},\n"
-    << "  \"myocardial_volume_ml\": " << formatNumber(myoMl, 3) << ",\n"
+    << realism << "  \"myocardial_volume_ml\": " << formatNumber(myoMl, 3) << ",\n"
     << "  \"cavity_volume_ml\": " << arr(cavityMl, 3) << "\n"
     << "}\n";
   return j.str();
@@ -111,16 +145,29 @@ std::string subjectJson(const SubjectHeart& h, const ImagingPlan& plan, const st
 
 } // namespace
 
+SubjectHeart makeSubject(const PhantomOptions& o)
+{
+  SubjectHeart heart = SubjectHeart::make(o.seed, o.variation, o.rrInterval);
+  if (o.smallHeart)
+    heart.makeSmall();
+  if (o.baseDescent)
+    heart.setBaseDescent(*o.baseDescent);
+  return heart;
+}
+
 PhantomSummary writePhantomStudy(const PhantomOptions& o, const fs::path& outDir, const Progress& progress)
 {
   const auto t0 = std::chrono::steady_clock::now();
   o.validate();
-  const SubjectHeart heart = SubjectHeart::make(o.seed, o.variation, o.rrInterval);
+  const SubjectHeart heart = makeSubject(o);
   const ImagingPlan plan = planImaging(heart, o);
-  const Anatomy anatomy(heart);
+  const Anatomy anatomy(heart, o);
+  std::optional<CoilField> coil;
+  if (o.coilBias > 0)
+    coil = makeCoilField(plan, o.coilBias, o.seed);
   OutputStage stage(outDir);
 
-  const std::vector<SliceImage> images = renderImages(anatomy, plan, o, progress);
+  const std::vector<SliceImage> images = renderImages(anatomy, plan, o, coil, progress);
   StudyManifest manifest;
   manifest.rrInterval = o.rrInterval;
   manifest.endDiastolicFrame = 0;
@@ -136,7 +183,7 @@ PhantomSummary writePhantomStudy(const PhantomOptions& o, const fs::path& outDir
     id.frameOfReferenceUid = forUid;
     id.seriesUid = uid(o.seed, 3, s);
     id.seriesNumber = static_cast<int>(s) + 1;
-    id.seriesDescription = std::string(o.tags ? "tagged " : "cine ") + toString(ps.role) + " " + ps.name;
+    id.seriesDescription = std::string(o.tagged() ? "tagged " : "cine ") + toString(ps.role) + " " + ps.name;
     writeDicomSeries(images[s], id, stage.path("dicom/" + ps.name));
     writeSliceVolume(images[s], stage.path("nifti/" + ps.name + ".nii.gz"));
     StudySlice ss;
@@ -146,7 +193,7 @@ PhantomSummary writePhantomStudy(const PhantomOptions& o, const fs::path& outDir
     ss.dicom = "dicom/" + ps.name;
     ss.frames = o.frames;
     ss.triggerTimes = plan.triggerTimes;
-    if (o.tags) {
+    if (o.tagged()) {
       ss.tagSpacing = o.tagSpacing;
       for (const auto& f : ps.tags)
         ss.tagAngles.push_back(f.angleDeg);
@@ -178,7 +225,7 @@ PhantomSummary writePhantomStudy(const PhantomOptions& o, const fs::path& outDir
           contours.push_back(p);
         }
       }
-    if (o.tags) {
+    if (o.tagged()) {
       const auto perFrame = truthMarkers(anatomy, plan, static_cast<int>(s), plan.triggerTimes);
       for (int f = 0; f < o.frames; ++f)
         for (const TruthMarker& tm : perFrame[f]) {
@@ -232,7 +279,7 @@ PhantomSummary writePhantomStudy(const PhantomOptions& o, const fs::path& outDir
     std::snprintf(name, sizeof name, "truth/surface_f%02d.vtp", f);
     writePolyData(poly, stage.path(name));
   }
-  writeFileAtomically(stage.path("truth/subject.json"), subjectJson(heart, plan, cavityMl, myoMl));
+  writeFileAtomically(stage.path("truth/subject.json"), subjectJson(heart, plan, cavityMl, myoMl, realismJson(heart, plan, o, coil)));
   stage.commit();
 
   PhantomSummary sum;

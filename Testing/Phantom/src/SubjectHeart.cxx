@@ -2,6 +2,7 @@
 
 #include "tagmesh/phantom/Random.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tagmesh::phantom {
@@ -125,6 +126,28 @@ double SubjectHeart::kappa() const
   return ejectionFraction / (1 - longitudinalShortening);
 }
 
+double SubjectHeart::kappaAt(double z) const
+{
+  if (apicalSqueeze == 0)
+    return kappa();
+  return kappa() * (1 + apicalSqueeze * std::clamp(z / apexZ(), 0.0, 1.0));
+}
+
+void SubjectHeart::makeSmall()
+{
+  shape = LVShape::small();
+  // EF 0.75 with a squeeze of 0.25 leaves the apical cavity 6 % of its ED area near the apex
+  // (1 - 0.75 x 1.25) and about 17 % at the apical SA slice (through-plane motion included).
+  ejectionFraction = 0.75;
+  apicalSqueeze = 0.25;
+}
+
+void SubjectHeart::setBaseDescent(double mm)
+{
+  // The base (z = 0) moves by -z_apex * eps_L in the subject frame, times scale in the scanner.
+  longitudinalShortening = mm / (scale * -apexZ());
+}
+
 double SubjectHeart::twistAt(double z, double c) const
 {
   const double za = apexZ();
@@ -138,7 +161,7 @@ Eigen::Vector3d SubjectHeart::move(const Eigen::Vector3d& q, double c) const
   const double za = apexZ();
   const double lambda = 1 - longitudinalShortening * c;
   const double rEndo = shape.endo.radiusAt(q.z() / axialStretch);
-  const double K = -kappa() * c * rEndo * rEndo;
+  const double K = -kappaAt(q.z()) * c * rEndo * rEndo;
   const double r2 = q.x() * q.x() + q.y() * q.y();
   const double rn2 = r2 / lambda + K;
   // Radial scale rn / r; only blood near the axis can be squeezed to rn = 0.
@@ -156,7 +179,7 @@ Eigen::Vector3d SubjectHeart::unmove(const Eigen::Vector3d& p, double c) const
   const double lambda = 1 - longitudinalShortening * c;
   const double z = za + (p.z() - za) / lambda;
   const double rEndo = shape.endo.radiusAt(z / axialStretch);
-  const double K = -kappa() * c * rEndo * rEndo;
+  const double K = -kappaAt(z) * c * rEndo * rEndo;
   const double rn2 = p.x() * p.x() + p.y() * p.y();
   const double r = std::sqrt(lambda * (rn2 - K));
   double cx, sx;

@@ -121,6 +121,8 @@ TruthContour truthContour(const SubjectHeart& h, const PlannedSlice& slice, doub
     P.row(i) = pts[i].transpose();
   const int count = sampleCountForSpacing(P, spacing, out.closed);
   out.points = resampleByArcLength(P, count, out.closed);
+  if (!slice.heartShift.isZero())
+    out.points.rowwise() += slice.heartShift.transpose();
   return out;
 }
 

@@ -23,9 +23,11 @@ std::vector<std::vector<TruthMarker>> truthMarkers(const Anatomy& anatomy, const
   const double s = plan.tagSpacing;
   // Tag coordinates of the in-plane point p0 + a n1 + b n2 at time t (the LV's own map, smooth
   // everywhere, so Newton steps may cross tissue boundaries).
+  // With a breath-hold shift the heart sits at x - shift while the tag planes stay in the scanner.
+  const Eigen::Vector3d shift = slice.heartShift;
   auto G = [&](const Eigen::Vector2d& ab, double c) {
     const Eigen::Vector3d x = p0 + ab[0] * n1 + ab[1] * n2;
-    const Eigen::Vector3d xED = h.toScanner(h.unmove(h.fromScanner(x), c));
+    const Eigen::Vector3d xED = h.toScanner(h.unmove(h.fromScanner(x - shift), c)) + shift;
     return Eigen::Vector2d(tagCoordinate(plan, slice.tags[0], xED), tagCoordinate(plan, slice.tags[1], xED));
   };
   const int range = static_cast<int>(std::ceil(60.0 * h.scale / s));
@@ -51,7 +53,7 @@ std::vector<std::vector<TruthMarker>> truthMarkers(const Anatomy& anatomy, const
         if (!converged)
           continue;
         const Eigen::Vector3d x = p0 + ab[0] * n1 + ab[1] * n2;
-        if (anatomy.inMyocardium(x, times[f]))
+        if (anatomy.inMyocardium(x, times[f], shift))
           out[f].push_back({markerId(sliceIndex, i, j), i, j, x});
       }
     }

@@ -46,6 +46,26 @@ PhantomOptions exampleOptions(const StudyManifest& m)
   o.matrix = std::stoi(g.at("matrix"));
   o.rrInterval = std::stod(g.at("rr_interval_ms"));
   o.variation = std::stod(g.at("variation"));
+  // Realism keys are recorded only when on.
+  auto has = [&](const char* key) { return g.count(key) > 0; };
+  if (has("matrix_rows"))
+    o.matrixRows = std::stoi(g.at("matrix_rows"));
+  if (has("misregistration_mm"))
+    o.misregistration = std::stod(g.at("misregistration_mm"));
+  if (has("coil_bias"))
+    o.coilBias = std::stod(g.at("coil_bias"));
+  if (has("papillary"))
+    o.papillary = g.at("papillary") == "true";
+  if (has("epicardial_fat_mm"))
+    o.epicardialFat = std::stod(g.at("epicardial_fat_mm"));
+  if (has("contrast"))
+    o.contrast = parseContrast(g.at("contrast"));
+  if (has("small_heart"))
+    o.smallHeart = g.at("small_heart") == "true";
+  if (has("blood_washout_frames"))
+    o.bloodWashoutFrames = std::stoi(g.at("blood_washout_frames"));
+  if (has("base_descent_mm"))
+    o.baseDescent = std::stod(g.at("base_descent_mm"));
   return o;
 }
 

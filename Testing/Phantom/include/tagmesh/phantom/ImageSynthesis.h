@@ -16,7 +16,8 @@ constexpr double kIntensityScale = 1000.0;
 /// Noise-free signal image (row-major, rows x columns) of `slice` at time t.
 std::vector<double> renderSignal(const Anatomy& anatomy, const ImagingPlan& plan, const PlannedSlice& slice, double t);
 
-/// Adds Rician noise with sigma = 0.35 / snr (0.35: myocardial signal) and quantises.
-std::vector<std::uint16_t> addNoiseAndQuantize(const std::vector<double>& signal, double snr, std::uint64_t seed);
+/// Adds Rician noise with sigma = myocardial signal / snr (0.35 tagged, 0.25 cine) and quantises.
+std::vector<std::uint16_t> addNoiseAndQuantize(const std::vector<double>& signal, double snr, std::uint64_t seed,
+                                               Contrast contrast = Contrast::Tagged);
 
 } // namespace tagmesh::phantom

@@ -26,6 +26,10 @@ struct LVShape {
   double cavityVolume() const { return endo.capVolume(baseZ); }
   enum class Region { Outside, Myocardium, Cavity, AboveBase };
   Region classify(double r, double z) const;
+
+  /// A small LV with thick walls (`--small-heart`): cavity about 45 mL, wall 13-15 mm at
+  /// end-diastole, the cavity about 15 mm across 68 mm below the base (the apical SA slice).
+  static LVShape small();
 };
 
 } // namespace tagmesh::phantom

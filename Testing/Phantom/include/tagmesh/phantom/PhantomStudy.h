@@ -4,6 +4,7 @@
 //   truth/contours.csv, truth/markers.csv, truth/surface_fNN.vtp, truth/subject.json
 // All files appear together or not at all (OutputStage).
 #include "tagmesh/phantom/PhantomOptions.h"
+#include "tagmesh/phantom/SubjectHeart.h"
 
 #include <filesystem>
 #include <functional>
@@ -21,6 +22,9 @@ struct PhantomSummary {
 };
 
 using Progress = std::function<void(const std::string& stage, double fraction)>;
+
+/// The subject of these options: SubjectHeart::make, then the small heart and the base descent.
+SubjectHeart makeSubject(const PhantomOptions& options);
 
 PhantomSummary writePhantomStudy(const PhantomOptions& options, const std::filesystem::path& outDir,
                                  const Progress& progress = {});

@@ -8,9 +8,11 @@
 // M_t, in cylindrical coordinates (r, phi, z) about the LV axis of the subject frame:
 //   z'   = z_a + (z - z_a) * lambda,           lambda = 1 - eps_L * c(t)  (apex fixed)
 //   phi' = phi + c(t) * theta(z),              theta linear from apex to base (twist)
-//   r'^2 = r^2 / lambda + K(z),                K = -kappa * c(t) * r_endo(z)^2
-// Its Jacobian determinant is exactly 1 (incompressible myocardium); K shrinks the cavity
-// to the end-systolic ejection fraction and thickens the wall.
+//   r'^2 = r^2 / lambda + K(z),                K = -kappa(z) * c(t) * r_endo(z)^2
+// Its Jacobian determinant is exactly 1 for any K(z) (incompressible myocardium); K shrinks
+// the cavity to the end-systolic ejection fraction and thickens the wall. kappa is constant
+// unless `apicalSqueeze` > 0, which contracts the cavity more towards the apex (the small
+// heart's apical cavity nearly closes at end-systole).
 #include "tagmesh/phantom/LVShape.h"
 
 #include <Eigen/Core>
@@ -35,10 +37,17 @@ struct SubjectHeart {
   double longitudinalShortening = 0.15; ///< at end-systole
   double twistApexDeg = 6.0, twistBaseDeg = -4.0;
   double ejectionFraction = 0.55;       ///< target at end-systole (sets kappa)
+  double apicalSqueeze = 0.0;           ///< kappa(z) = kappa (1 + apicalSqueeze * z / z_apex)
   double rrInterval = 800.0, endSystole = 0.35, relaxation = 0.40; ///< ms, fractions of RR
 
   /// The subject for `seed`; `variation` scales the non-rigid part (0: the generic shape).
   static SubjectHeart make(std::uint64_t seed, double variation, double rrInterval);
+
+  /// The small thick-walled heart of `--small-heart` (LVShape::small, EF 0.75, apical squeeze).
+  void makeSmall();
+  /// Longitudinal shortening such that the base centre moves `mm` (scanner) towards the apex
+  /// at end-systole.
+  void setBaseDescent(double mm);
 
   /// Contraction c(t) in [0, 1]: 0 at end-diastole (t = 0), 1 at end-systole.
   double contraction(double t) const;
@@ -67,6 +76,7 @@ struct SubjectHeart {
 
 private:
   double kappa() const;
+  double kappaAt(double z) const;
   double rhoAt(double cosPhi, double sinPhi, double z) const;
   double twistAt(double z, double c) const;
 };

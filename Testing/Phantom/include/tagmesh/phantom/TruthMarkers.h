@@ -2,7 +2,8 @@
 // Exact material markers: on each SA slice, where tag plane i of family 1 and tag plane j of
 // family 2, deformed with the tissue, cross the slice's centre plane at time t (through-plane
 // motion included), kept when that point lies in the myocardium. The id depends only on
-// (slice, i, j), so it persists across frames.
+// (slice, i, j), so it persists across frames. With a breath-hold shift the tag planes stay
+// where the scanner put them and the shifted heart is tagged where it is.
 #include "tagmesh/phantom/Anatomy.h"
 #include "tagmesh/phantom/ImagingPlan.h"
 

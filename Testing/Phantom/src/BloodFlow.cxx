@@ -1,0 +1,48 @@
+#include "tagmesh/phantom/BloodFlow.h"
+
+#include "tagmesh/phantom/Random.h"
+
+#include <cmath>
+
+namespace tagmesh::phantom {
+namespace {
+
+Eigen::Vector3d randomUnit(Random& rng)
+{
+  for (;;) {
+    const Eigen::Vector3d v(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    if (v.norm() > 0.1 && v.norm() <= 1)
+      return v.normalized();
+  }
+}
+
+} // namespace
+
+BloodFlow makeBloodFlow(int washoutFrames, double frameMs, std::uint64_t seed)
+{
+  BloodFlow f;
+  f.washoutMs = washoutFrames * frameMs;
+  f.fadeMs = f.washoutMs / 3;
+  Random rng(hashSeed(seed, 0xb100d, 1));
+  f.jet = rng.uniform(4.0, 7.0);
+  f.swirl = rng.uniform(2.0, 4.0) * (rng.uniform() < 0.5 ? -1 : 1);
+  f.wave = rng.uniform(1.5, 3.0);
+  f.waveVector = randomUnit(rng) / rng.uniform(40.0, 60.0);
+  f.waveDirection = randomUnit(rng);
+  f.wavePhase = rng.uniform(0, 2 * M_PI);
+  return f;
+}
+
+Eigen::Vector3d flowDisplacement(const BloodFlow& f, const Eigen::Vector3d& q, double t)
+{
+  if (f.washoutMs <= 0)
+    return Eigen::Vector3d::Zero();
+  const double s = t / f.washoutMs;
+  const double r2 = (q.x() * q.x() + q.y() * q.y()) / (f.coreRadius * f.coreRadius);
+  const double core = std::exp(-r2);
+  const Eigen::Vector3d swirlDir = Eigen::Vector3d(-q.y(), q.x(), 0) / f.coreRadius; // (r / R0) e_phi
+  const double wave = f.wave * std::sin(2 * M_PI * f.waveVector.dot(q) + f.wavePhase);
+  return s * (f.jet * core * Eigen::Vector3d::UnitZ() + f.swirl * core * swirlDir + wave * f.waveDirection);
+}
+
+} // namespace tagmesh::phantom
