@@ -34,9 +34,9 @@ void addPhantomCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("--slice-thickness", args->o.sliceThickness, "Slice thickness, mm")->capture_default_str();
   cmd->add_option("--slice-gap", args->o.sliceGap, "Distance between SA slice centres, mm")->capture_default_str();
   cmd->add_option("--pixel-size", args->o.pixelSize, "In-plane pixel size, mm")->capture_default_str();
-  cmd->add_option("--matrix", args->matrix, "Image columns [and rows], pixels (one value: square)")
+  cmd->add_option("--matrix", args->matrix, "Image columns and rows, pixels (one value: square; default 144)")
       ->expected(1, 2)
-      ->capture_default_str();
+      ->type_name("C [R]");
   cmd->add_option("--rr", args->o.rrInterval, "RR interval, ms")->capture_default_str();
   cmd->add_option("--variation", args->o.variation, "Non-rigid subject variation (0 = generic shape)")
       ->capture_default_str();

@@ -469,6 +469,15 @@ std::vector<Case> makeCases()
   add("phantom_zero_frames", "phantom -o {out} --frames 0", "--frames");
   add("phantom_zero_matrix", "phantom -o {out} --matrix 0", "--matrix");
   add("phantom_negative_slices", "phantom -o {out} --sa-slices -1", "--sa-slices");
+  add("phantom_too_few_rows", "phantom -o {out} --matrix 64 5", "--matrix");
+  add("phantom_three_matrix_sizes", "phantom -o {out} --matrix 64 64 64", "--matrix");
+  add("phantom_negative_misregistration", "phantom -o {out} --misregistration -1", "--misregistration");
+  add("phantom_coil_bias_over_one", "phantom -o {out} --coil-bias 1.5", "--coil-bias");
+  add("phantom_negative_fat", "phantom -o {out} --epicardial-fat -2", "--epicardial-fat");
+  add("phantom_unknown_contrast", "phantom -o {out} --contrast sepia", "--contrast");
+  add("phantom_negative_washout", "phantom -o {out} --blood-washout-frames -1", "--blood-washout-frames");
+  add("phantom_base_descent_too_far", "phantom -o {out} --base-descent 40", "--base-descent");
+  add("phantom_unknown_realism", "phantom -o {out} --realism extreme", "--realism");
   add("generic_model_zero_vertices", "generic-model -o {out}/m.vtp --vertices 0", "--vertices");
   add("fit_zero_cell_size", "fit --contours {fx}/seg/contours.csv -o {out} --cell-size 0", "--cell-size");
   add("fit_zero_facet_distance", "fit --contours {fx}/seg/contours.csv -o {out} --facet-distance 0", "--facet-distance");

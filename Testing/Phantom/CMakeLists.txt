@@ -12,7 +12,8 @@ vtk_module_autoinit(TARGETS TagMeshPhantom MODULES VTK::CommonCore VTK::CommonDa
 file(GLOB tests CONFIGURE_DEPENDS test/*.cxx)
 if(TAGMESH_BUILD_TESTING AND tests)
   tagmesh_add_gtest(TagMeshPhantomTests ${tests})
-  target_link_libraries(TagMeshPhantomTests PRIVATE TagMeshPhantom VTK::CommonCore VTK::CommonDataModel)
+  target_link_libraries(TagMeshPhantomTests PRIVATE TagMeshPhantom VTK::CommonCore VTK::CommonDataModel
+    nlohmann_json::nlohmann_json)
   target_compile_definitions(TagMeshPhantomTests PRIVATE
     TAGMESH_EXE="$<TARGET_FILE:tagmesh>")
 endif()

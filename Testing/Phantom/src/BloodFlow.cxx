@@ -9,11 +9,9 @@ namespace {
 
 Eigen::Vector3d randomUnit(Random& rng)
 {
-  for (;;) {
-    const Eigen::Vector3d v(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
-    if (v.norm() > 0.1 && v.norm() <= 1)
-      return v.normalized();
-  }
+  Eigen::Vector3d v;
+  rng.unitVector(v.x(), v.y(), v.z());
+  return v;
 }
 
 } // namespace
@@ -24,10 +22,13 @@ BloodFlow makeBloodFlow(int washoutFrames, double frameMs, std::uint64_t seed)
   f.washoutMs = washoutFrames * frameMs;
   f.fadeMs = f.washoutMs / 3;
   Random rng(hashSeed(seed, 0xb100d, 1));
-  f.jet = rng.uniform(4.0, 7.0);
-  f.swirl = rng.uniform(2.0, 4.0) * (rng.uniform() < 0.5 ? -1 : 1);
-  f.wave = rng.uniform(1.5, 3.0);
-  f.waveVector = randomUnit(rng) / rng.uniform(40.0, 60.0);
+  f.jet = rng.uniform(8.0, 12.0);
+  f.swirl = rng.uniform(3.0, 6.0);
+  if (rng.uniform() < 0.5) // its own statement: operand order is the compiler's choice
+    f.swirl = -f.swirl;
+  f.wave = rng.uniform(2.0, 4.0);
+  const double wavelength = rng.uniform(40.0, 60.0);
+  f.waveVector = randomUnit(rng) / wavelength;
   f.waveDirection = randomUnit(rng);
   f.wavePhase = rng.uniform(0, 2 * M_PI);
   return f;

@@ -41,12 +41,12 @@ CavityStructures makeCavityStructures(const LVShape& shape, std::uint64_t seed)
   const double zApex = shape.endo.zc - shape.endo.a, length = shape.baseZ - zApex;
   // Anterolateral (between the lateral wall, 0, and the anterior wall, -90 degrees) and
   // posteromedial (inferior wall, towards the septum at 180), from the apical third to
-  // mid-ventricle (40 % +/- 20 % of the cavity length above its apex), 8-10 mm across.
+  // mid-ventricle (42 % +/- 25 % of the cavity length above its apex), 8-10 mm across.
   for (double phi0 : {-45.0, 105.0}) {
     PapillaryMuscle m;
     m.phi = (phi0 + rng.uniform(-12, 12)) * kDeg;
-    m.zCentre = zApex + length * rng.uniform(0.37, 0.43);
-    m.zHalf = length * rng.uniform(0.18, 0.22);
+    m.zCentre = zApex + length * rng.uniform(0.39, 0.45);
+    m.zHalf = length * rng.uniform(0.23, 0.27);
     m.radius = 0.5 * rng.uniform(8.0, 10.0);
     out.muscles.push_back(m);
   }

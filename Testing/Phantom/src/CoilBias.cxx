@@ -10,11 +10,9 @@ namespace {
 
 Eigen::Vector3d randomUnit(Random& rng)
 {
-  for (;;) {
-    const Eigen::Vector3d v(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
-    if (v.norm() > 0.1 && v.norm() <= 1)
-      return v.normalized();
-  }
+  Eigen::Vector3d v;
+  rng.unitVector(v.x(), v.y(), v.z());
+  return v;
 }
 
 double polynomial(const CoilField& f, const Eigen::Vector3d& x)
@@ -40,7 +38,8 @@ CoilField makeCoilField(const ImagingPlan& plan, double fraction, std::uint64_t 
   f.fraction = fraction;
   Random rng(hashSeed(seed, 0xc011, 1));
   // Anterior (LPS -y) chest coil, tilted at random by up to about 35 degrees.
-  f.gradient = (Eigen::Vector3d(0, -1, 0) + 0.7 * rng.uniform() * randomUnit(rng)).normalized();
+  const double tilt = 0.7 * rng.uniform();
+  f.gradient = (Eigen::Vector3d(0, -1, 0) + tilt * randomUnit(rng)).normalized();
   f.axis = randomUnit(rng);
   f.alpha = rng.uniform(0.6, 0.85);
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();

@@ -38,10 +38,11 @@ LVShape::Region LVShape::classify(double r, double z) const
 LVShape LVShape::small()
 {
   // Searched over subject scale 0.97-1.07, axial stretch 0.95-1.05 and both base descents
-  // (docs/phantom.md): the apical SA slice's cavity stays 13-21 mm across at ED.
+  // (docs/phantom.md): the apical SA slice's cavity stays 11-20 mm across at ED, its ES area
+  // 16-20 % of ED, its ES wall 18-21 mm.
   LVShape s;
-  s.endo = {66.0, 16.0, -12.0}; // apex 78 mm below the base
-  s.epi = {65.0, 30.0, -24.0};  // apex 89 mm below the base: 11 mm apical wall
+  s.endo = {64.0, 16.0, -12.0}; // apex 76 mm below the base
+  s.epi = {64.0, 29.0, -24.0};  // apex 88 mm below the base: 12 mm apical wall
   return s;
 }
 

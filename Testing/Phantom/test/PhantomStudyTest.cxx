@@ -144,6 +144,20 @@ TEST(ExampleData, IsWhatThePhantomProducesForItsRecordedOptions)
   }
 }
 
+TEST(ExampleData, RealismOptionsRecordedInStudyJsonRegenerateTheStudy)
+{
+  // What the ExampleData test does for the plain phantom, for every realism key: study.json's
+  // generator map read back by exampleOptions gives the same files byte for byte.
+  PhantomOptions o = smallOptions(13);
+  applyRealismHigh(o, {});
+  o.matrixRows = 48;
+  o.contrast = Contrast::Cine;
+  const fs::path a = test::tempDir("realism-record"), b = test::tempDir("realism-regenerated");
+  writePhantomStudy(o, a);
+  writePhantomStudy(exampleOptions(readStudyManifest(a)), b);
+  EXPECT_TRUE(treeContents(a) == treeContents(b));
+}
+
 TEST(Phantom, SameSeedSameFilesOtherSeedOtherSubject)
 {
   const fs::path a = test::tempDir("seed-a"), b = test::tempDir("seed-b"), c = test::tempDir("seed-c");
@@ -363,7 +377,9 @@ TEST(PhantomCommand, NonsenseOptionsFailWithOneLineAndWriteNothing)
   std::ofstream(file) << "x";
   const std::vector<std::string> cases = {
       "--tag-spacing -7", "--sa-slices 0", "--frames 0", "--snr 0", "--tag-angle 400", "--matrix 5",
-      "--seed banana", "--snr nan", "--variation -1", "--unknown-option 3"};
+      "--seed banana", "--snr nan", "--variation -1", "--unknown-option 3", "--matrix 64 5", "--matrix 1 2 3",
+      "--misregistration -1", "--coil-bias 1.5", "--epicardial-fat -2", "--contrast sepia",
+      "--blood-washout-frames -1", "--base-descent 40", "--realism extreme"};
   for (const auto& c : cases) {
     const auto r = test::runTagmesh("phantom -o " + out.string() + " " + c);
     EXPECT_EQ(r.exitCode, 2) << c << ": " << r.err;

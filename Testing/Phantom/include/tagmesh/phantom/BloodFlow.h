@@ -5,8 +5,9 @@
 // (subject frame), growing linearly over the wash-out time:
 //   D = (t / T_w) [ jet exp(-r^2/R0^2) e_z + swirl (r/R0) exp(-r^2/R0^2) e_phi
 //                   + wave sin(2 pi k.q + psi) e_w ],
-// a jet along the LV axis (ejection towards the base), a swirl about it, and a gentle wave
-// that also bends the RV's blood tags.
+// a jet along the LV axis (ejection towards the base, 8-12 mm over T_w: systolic blood moves
+// 20-40 mm in 40 ms, so blood tags bend long before they fade), a swirl about it, and a
+// gentle wave that also bends the RV's blood tags.
 #include <Eigen/Core>
 
 #include <cstdint>

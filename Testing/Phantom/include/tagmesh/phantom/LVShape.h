@@ -27,7 +27,7 @@ struct LVShape {
   enum class Region { Outside, Myocardium, Cavity, AboveBase };
   Region classify(double r, double z) const;
 
-  /// A small LV with thick walls (`--small-heart`): cavity about 45 mL, wall 13-15 mm at
+  /// A small LV with thick walls (`--small-heart`): cavity about 45 mL, wall 11-14 mm at
   /// end-diastole, the cavity about 15 mm across 68 mm below the base (the apical SA slice).
   static LVShape small();
 };

@@ -49,6 +49,23 @@ public:
     return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
   }
 
+  /// Uniform direction in 3D (rejection from the cube; draws x, y, z in that order).
+  void unitVector(double& x, double& y, double& z)
+  {
+    for (;;) {
+      x = uniform(-1, 1);
+      y = uniform(-1, 1);
+      z = uniform(-1, 1);
+      const double n = std::sqrt(x * x + y * y + z * z);
+      if (n > 0.1 && n <= 1) {
+        x /= n;
+        y /= n;
+        z /= n;
+        return;
+      }
+    }
+  }
+
 private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   std::uint64_t s_[4];
