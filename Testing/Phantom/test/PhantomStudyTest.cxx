@@ -378,8 +378,7 @@ TEST(PhantomCommand, NonsenseOptionsFailWithOneLineAndWriteNothing)
   const std::vector<std::string> cases = {
       "--tag-spacing -7", "--sa-slices 0", "--frames 0", "--snr 0", "--tag-angle 400", "--matrix 5",
       "--seed banana", "--snr nan", "--variation -1", "--unknown-option 3", "--matrix 64 5", "--matrix 1 2 3",
-      "--misregistration -1", "--coil-bias 1.5", "--epicardial-fat -2", "--contrast sepia",
-      "--blood-washout-frames -1", "--base-descent 40", "--realism extreme"};
+      "--coil-bias 1.5", "--contrast sepia", "--realism extreme"}; // the other realism values: RealismTest, BadInput
   for (const auto& c : cases) {
     const auto r = test::runTagmesh("phantom -o " + out.string() + " " + c);
     EXPECT_EQ(r.exitCode, 2) << c << ": " << r.err;
