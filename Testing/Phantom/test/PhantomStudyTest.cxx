@@ -46,6 +46,26 @@ PhantomOptions exampleOptions(const StudyManifest& m)
   o.matrix = std::stoi(g.at("matrix"));
   o.rrInterval = std::stod(g.at("rr_interval_ms"));
   o.variation = std::stod(g.at("variation"));
+  // Realism keys are recorded only when on.
+  auto has = [&](const char* key) { return g.count(key) > 0; };
+  if (has("matrix_rows"))
+    o.matrixRows = std::stoi(g.at("matrix_rows"));
+  if (has("misregistration_mm"))
+    o.misregistration = std::stod(g.at("misregistration_mm"));
+  if (has("coil_bias"))
+    o.coilBias = std::stod(g.at("coil_bias"));
+  if (has("papillary"))
+    o.papillary = g.at("papillary") == "true";
+  if (has("epicardial_fat_mm"))
+    o.epicardialFat = std::stod(g.at("epicardial_fat_mm"));
+  if (has("contrast"))
+    o.contrast = parseContrast(g.at("contrast"));
+  if (has("small_heart"))
+    o.smallHeart = g.at("small_heart") == "true";
+  if (has("blood_washout_frames"))
+    o.bloodWashoutFrames = std::stoi(g.at("blood_washout_frames"));
+  if (has("base_descent_mm"))
+    o.baseDescent = std::stod(g.at("base_descent_mm"));
   return o;
 }
 
@@ -122,6 +142,20 @@ TEST(ExampleData, IsWhatThePhantomProducesForItsRecordedOptions)
     ASSERT_TRUE(actual.count(name)) << name;
     EXPECT_TRUE(actual.at(name) == bytes) << name << " differs";
   }
+}
+
+TEST(ExampleData, RealismOptionsRecordedInStudyJsonRegenerateTheStudy)
+{
+  // What the ExampleData test does for the plain phantom, for every realism key: study.json's
+  // generator map read back by exampleOptions gives the same files byte for byte.
+  PhantomOptions o = smallOptions(13);
+  applyRealismHigh(o, {});
+  o.matrixRows = 48;
+  o.contrast = Contrast::Cine;
+  const fs::path a = test::tempDir("realism-record"), b = test::tempDir("realism-regenerated");
+  writePhantomStudy(o, a);
+  writePhantomStudy(exampleOptions(readStudyManifest(a)), b);
+  EXPECT_TRUE(treeContents(a) == treeContents(b));
 }
 
 TEST(Phantom, SameSeedSameFilesOtherSeedOtherSubject)
@@ -343,7 +377,8 @@ TEST(PhantomCommand, NonsenseOptionsFailWithOneLineAndWriteNothing)
   std::ofstream(file) << "x";
   const std::vector<std::string> cases = {
       "--tag-spacing -7", "--sa-slices 0", "--frames 0", "--snr 0", "--tag-angle 400", "--matrix 5",
-      "--seed banana", "--snr nan", "--variation -1", "--unknown-option 3"};
+      "--seed banana", "--snr nan", "--variation -1", "--unknown-option 3", "--matrix 64 5", "--matrix 1 2 3",
+      "--coil-bias 1.5", "--contrast sepia", "--realism extreme"}; // the other realism values: RealismTest, BadInput
   for (const auto& c : cases) {
     const auto r = test::runTagmesh("phantom -o " + out.string() + " " + c);
     EXPECT_EQ(r.exitCode, 2) << c << ": " << r.err;
