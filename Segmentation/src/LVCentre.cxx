@@ -65,19 +65,25 @@ struct Line {
 constexpr double kInlierMm = 10.0;     // a slice's centre this close to the line is on it
 constexpr std::size_t kTopCandidates = 3;
 
-// Slices whose nearest candidate lies within kInlierMm, and the sum of the capped distances.
-std::pair<int, double> support(const Line& line, const std::vector<std::vector<Eigen::Vector3d>>& points)
+// The line's support: over the slices, the score of the best candidate within kInlierMm of
+// it, summed (the LV is the roundest pool on most slices; the RV can line up too); then the
+// sum of the nearest distances, capped.
+std::pair<double, double> support(const Line& line, const std::vector<std::vector<Eigen::Vector3d>>& points,
+                                  const std::vector<std::vector<double>>& scores)
 {
-  int inliers = 0;
-  double cost = 0;
-  for (const auto& slice : points) {
-    double best = kInlierMm;
-    for (const auto& x : slice)
-      best = std::min(best, line.distance(x));
-    inliers += best < kInlierMm;
-    cost += best;
+  double score = 0, cost = 0;
+  for (std::size_t s = 0; s < points.size(); ++s) {
+    double best = 0, nearest = kInlierMm;
+    for (std::size_t k = 0; k < points[s].size(); ++k) {
+      const double d = line.distance(points[s][k]);
+      nearest = std::min(nearest, d);
+      if (d < kInlierMm)
+        best = std::max(best, scores[s][k]);
+    }
+    score += best;
+    cost += nearest;
   }
-  return {inliers, cost};
+  return {score, cost};
 }
 
 // Least-squares line through the nearest candidate of each slice on `line`.
@@ -112,14 +118,17 @@ chooseLVCentres(const std::vector<std::vector<BloodPoolCandidate>>& candidates,
 {
   std::vector<std::optional<Eigen::Vector2d>> out(candidates.size());
   std::vector<std::vector<Eigen::Vector3d>> points(candidates.size()); // the best few, patient mm
+  std::vector<std::vector<double>> scores(candidates.size());
   int withCandidates = 0;
   for (std::size_t s = 0; s < candidates.size(); ++s) {
     if (candidates[s].empty())
       continue;
     out[s] = candidates[s].front().centre;
     ++withCandidates;
-    for (std::size_t k = 0; k < std::min(kTopCandidates, candidates[s].size()); ++k)
+    for (std::size_t k = 0; k < std::min(kTopCandidates, candidates[s].size()); ++k) {
       points[s].push_back(geometry[s].toPatient(candidates[s][k].centre.x(), candidates[s][k].centre.y()));
+      scores[s].push_back(candidates[s][k].score);
+    }
   }
   if (withCandidates == 0 && !candidates.empty())
     throw Error((candidates.size() == 1 ? names.front() : "every short-axis slice") +
@@ -127,12 +136,12 @@ chooseLVCentres(const std::vector<std::vector<BloodPoolCandidate>>& candidates,
   if (withCandidates < 3)
     return out;
   // The LV axis: of the lines through two candidates of two slices, running within 45 degrees
-  // of the slices' normal, the one most slices have a candidate near (then the nearest). One
-  // decoy, however bright or far, cannot tilt it (a least-squares line through the best
-  // candidates can be pulled onto the decoy).
+  // of the slices' normal, the one with the most support (then the nearest). One decoy,
+  // however bright or far, cannot tilt it (a least-squares line through the best candidates
+  // can be pulled onto the decoy).
   const Eigen::Vector3d normal = geometry.front().normal();
   Line best;
-  std::pair<int, double> bestSupport{-1, 0};
+  std::pair<double, double> bestSupport{-1, 0};
   for (std::size_t a = 0; a < points.size(); ++a)
     for (std::size_t b = a + 1; b < points.size(); ++b)
       for (const auto& x : points[a])
@@ -142,13 +151,13 @@ chooseLVCentres(const std::vector<std::vector<BloodPoolCandidate>>& candidates,
           const Line line{x, (y - x).normalized()};
           if (std::abs(line.dir.dot(normal)) < std::cos(45.0 * M_PI / 180.0))
             continue;
-          const auto sup = support(line, points);
+          const auto sup = support(line, points, scores);
           if (sup.first > bestSupport.first || (sup.first == bestSupport.first && sup.second < bestSupport.second)) {
             best = line;
             bestSupport = sup;
           }
         }
-  if (bestSupport.first < 2)
+  if (bestSupport.first <= 0)
     return out; // no two slices line up along the axis: each keeps its best candidate
   const Line axis = refit(best, points);
   for (std::size_t s = 0; s < candidates.size(); ++s) {

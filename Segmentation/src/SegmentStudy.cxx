@@ -103,6 +103,22 @@ std::optional<ShortAxisBoundary> initialBoundary(const std::vector<ContourPoint>
   return b;
 }
 
+// Blood-pool candidates of a slice at end-diastole and, when tagged, two frames later too:
+// at end-diastole the blood is tagged like the wall, and the de-tagged LV and RV pools can
+// merge into one blob between them; two frames on, the blood's tags have washed out.
+std::vector<BloodPoolCandidate> poolCandidates(const std::vector<FloatImage>& detagged,
+                                               const SliceSegmentationReport& slice, int ed, double pixelMm)
+{
+  std::vector<BloodPoolCandidate> c = bloodPoolCandidates(detagged[ed], pixelMm);
+  const int frames = static_cast<int>(detagged.size());
+  if (slice.families.empty() || frames < 3)
+    return c;
+  const std::vector<BloodPoolCandidate> later = bloodPoolCandidates(detagged[(ed + 2) % frames], pixelMm);
+  c.insert(c.end(), later.begin(), later.end());
+  std::stable_sort(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
+  return c;
+}
+
 // " (SA01: reason; ...)": why each slice was left out, for the one-line error.
 std::string leftOutSummary(const std::vector<SliceSegmentationReport>& slices)
 {
@@ -194,7 +210,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
           throw Error(study.slices[s].name + ": the seed point projects outside the image");
         candidates.push_back({BloodPoolCandidate{p.head<2>(), 0, 1, 1, 1}});
       } else
-        candidates.push_back(bloodPoolCandidates(detagged[s][study.endDiastolicFrame], pixelSize(g)));
+        candidates.push_back(poolCandidates(detagged[s], out.slices[s], study.endDiastolicFrame, pixelSize(g)));
     }
   const std::vector<std::optional<Eigen::Vector2d>> centres = chooseLVCentres(candidates, geometry, names);
 

@@ -109,6 +109,10 @@ StudyManifest readStudyManifest(const fs::path& pathIn)
       throw Error(w + ": expected an object");
     StudySlice sl;
     sl.name = field<std::string>(js, "name", w, "", true);
+    // Names become file names of the outputs (slices/<name>_fNN.png): no folders, no "..".
+    if (sl.name.empty() || sl.name == "." || sl.name == ".." ||
+        sl.name.find_first_of("/\\") != std::string::npos || sl.name.find('\0') != std::string::npos)
+      throw Error(w + ": name \"" + sl.name + "\" is not a plain file name (expected letters, digits, - or _)");
     sl.role = parseSliceRole(field<std::string>(js, "role", w, "", true), w);
     sl.file = field<std::string>(js, "file", w, "", false);
     sl.dicom = field<std::string>(js, "dicom", w, "", false);

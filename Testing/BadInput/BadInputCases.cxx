@@ -366,6 +366,9 @@ std::vector<Case> makeCases()
   });
   add("study_nifti_wrong_frames", "segment {case}/s -o {out}", "frames",
       manifest([replace](std::string& m) { replace(m, "\"frames\": 3", "\"frames\": 5"); }));
+  // Slice names become output file names (slices/<name>_fNN.png): a path would write elsewhere.
+  add("study_manifest_name_path", "segment {case}/s -o {out}", "name \"../../escaped\" is not a plain file name",
+      manifest([replace](std::string& m) { replace(m, "\"name\": \"SA01\"", "\"name\": \"../../escaped\""); }));
   // Image paths of study.json stay inside its folder (it would read any file of the machine).
   add("study_manifest_path_outside", "segment {case}/s -o {out}",
       "slices[1]: field \"file\" is \"../../../../etc/passwd\", which leads outside the folder of study.json",

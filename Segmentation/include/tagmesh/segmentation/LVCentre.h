@@ -27,7 +27,8 @@ std::vector<BloodPoolCandidate> bloodPoolCandidates(const FloatImage& detagged, 
 /// One centre (pixels) per slice: the best candidate of each slice, then, when three or more
 /// slices have one, the candidate nearest the LV axis: the line through two slices'
 /// candidates (of each slice's best three), within 45 degrees of the first slice's normal,
-/// that most slices have a candidate within 10 mm of, refitted through those. A slice
+/// whose slices' best candidates within 10 mm of it score most in sum, refitted through
+/// those. A slice
 /// without a candidate gets none (it is left out); throws Error when no slice has one.
 std::vector<std::optional<Eigen::Vector2d>>
 chooseLVCentres(const std::vector<std::vector<BloodPoolCandidate>>& candidates,
