@@ -65,9 +65,10 @@ struct Line {
 constexpr double kInlierMm = 10.0;     // a slice's centre this close to the line is on it
 constexpr std::size_t kTopCandidates = 3;
 
-// The line's support: over the slices, the score of the best candidate within kInlierMm of
-// it, summed (the LV is the roundest pool on most slices; the RV can line up too); then the
-// sum of the nearest distances, capped.
+// The line's support: over the slices, the best score of a candidate within kInlierMm of it,
+// times how near it is (1 on the line, 0 at kInlierMm), summed. The LV is the roundest pool on
+// most slices; the RV lines up too, and an oblique line half way between the two must not
+// collect both. Then the sum of the nearest distances, capped.
 std::pair<double, double> support(const Line& line, const std::vector<std::vector<Eigen::Vector3d>>& points,
                                   const std::vector<std::vector<double>>& scores)
 {
@@ -78,7 +79,7 @@ std::pair<double, double> support(const Line& line, const std::vector<std::vecto
       const double d = line.distance(points[s][k]);
       nearest = std::min(nearest, d);
       if (d < kInlierMm)
-        best = std::max(best, scores[s][k]);
+        best = std::max(best, scores[s][k] * (1 - d / kInlierMm));
     }
     score += best;
     cost += nearest;
@@ -110,6 +111,19 @@ Line refit(const Line& line, const std::vector<std::vector<Eigen::Vector3d>>& po
   return out;
 }
 
+// Pixel where the line meets the slice's plane; none when it runs along it or off the image.
+std::optional<Eigen::Vector2d> axisCrossing(const Line& line, const SliceGeometry& g)
+{
+  const double along = line.dir.dot(g.normal());
+  if (std::abs(along) < 1e-6)
+    return std::nullopt;
+  const Eigen::Vector3d x = line.p0 + ((g.origin - line.p0).dot(g.normal()) / along) * line.dir;
+  const Eigen::Vector3d p = g.toPixel(x);
+  if (p.x() < 0 || p.y() < 0 || p.x() > g.columns - 1 || p.y() > g.rows - 1)
+    return std::nullopt;
+  return p.head<2>();
+}
+
 } // namespace
 
 std::vector<std::optional<Eigen::Vector2d>>
@@ -135,8 +149,8 @@ chooseLVCentres(const std::vector<std::vector<BloodPoolCandidate>>& candidates,
                 ": no blood pool found to seed the LV (pass --seed to give the LV centre)");
   if (withCandidates < 3)
     return out;
-  // The LV axis: of the lines through two candidates of two slices, running within 45 degrees
-  // of the slices' normal, the one with the most support (then the nearest). One decoy,
+  // The LV axis: of the lines through two candidates of two slices, running within 30 degrees
+  // of the slices' normal (the short-axis stack is planned across the LV's axis), the one with the most support (then the nearest). One decoy,
   // however bright or far, cannot tilt it (a least-squares line through the best candidates
   // can be pulled onto the decoy).
   const Eigen::Vector3d normal = geometry.front().normal();
@@ -149,7 +163,7 @@ chooseLVCentres(const std::vector<std::vector<BloodPoolCandidate>>& candidates,
           if ((y - x).norm() < 1e-9)
             continue;
           const Line line{x, (y - x).normalized()};
-          if (std::abs(line.dir.dot(normal)) < std::cos(45.0 * M_PI / 180.0))
+          if (std::abs(line.dir.dot(normal)) < std::cos(30.0 * M_PI / 180.0))
             continue;
           const auto sup = support(line, points, scores);
           if (sup.first > bestSupport.first || (sup.first == bestSupport.first && sup.second < bestSupport.second)) {
@@ -161,7 +175,8 @@ chooseLVCentres(const std::vector<std::vector<BloodPoolCandidate>>& candidates,
     return out; // no two slices line up along the axis: each keeps its best candidate
   const Line axis = refit(best, points);
   for (std::size_t s = 0; s < candidates.size(); ++s) {
-    double nearest = 1e300;
+    double nearest = kInlierMm;
+    out[s].reset();
     for (const auto& c : candidates[s]) {
       const double d = axis.distance(geometry[s].toPatient(c.centre.x(), c.centre.y()));
       if (d < nearest) {
@@ -169,6 +184,8 @@ chooseLVCentres(const std::vector<std::vector<BloodPoolCandidate>>& candidates,
         out[s] = c.centre;
       }
     }
+    if (!out[s]) // no pool of this slice lies on the axis: where the axis crosses the slice
+      out[s] = axisCrossing(axis, geometry[s]);
   }
   return out;
 }

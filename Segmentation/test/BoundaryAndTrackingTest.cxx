@@ -58,22 +58,29 @@ TEST(LongAxisBoundary, ADarkApexIsNotTakenForTheBase)
     EXPECT_NEAR(p.y(), 30.0, 4.0) << "a base end at (" << p.x() << ", " << p.y() << ")";
 }
 
-TEST(LVCentre, ASliceWithoutAPoolIsLeftOutAndTheRestStayOnTheLine)
+TEST(LVCentre, ADecoyCannotTiltTheAxisAndASliceWithoutAPoolGetsItsCrossing)
 {
   // Six SA slices 10 mm apart along z; slice 2 has no candidate, slice 3 a decoy 50 px off
   // the line as its best one and the true centre as its second.
   std::vector<SliceGeometry> g(6);
-  for (int s = 0; s < 6; ++s)
+  for (int s = 0; s < 6; ++s) {
     g[s].origin = {0, 0, 10.0 * s};
+    g[s].columns = g[s].rows = 100;
+  }
   std::vector<std::vector<BloodPoolCandidate>> c(6);
   for (int s : {0, 1, 4, 5})
     c[s] = {BloodPoolCandidate{{50.0 + 0.2 * s, 50}, 0, 1, 1, 1}};
   c[3] = {BloodPoolCandidate{{90, 20}, 0, 1, 1, 0.9}, BloodPoolCandidate{{52, 50}, 0, 1, 1, 0.5}};
   const auto centres = chooseLVCentres(c, g, {"A", "B", "C", "D", "E", "F"});
   ASSERT_EQ(centres.size(), 6u);
-  EXPECT_FALSE(centres[2]);
+  ASSERT_TRUE(centres[2]);
+  EXPECT_NEAR(centres[2]->x(), 50.4, 0.5); // on the line through the others
+  EXPECT_NEAR(centres[2]->y(), 50, 0.5);
   ASSERT_TRUE(centres[3]);
   EXPECT_NEAR(centres[3]->x(), 52, 1e-9);
+  // Fewer than three slices with a pool: no axis, the poolless slice is left out.
+  const auto two = chooseLVCentres({c[0], {}, c[1]}, {g[0], g[2], g[1]}, {"A", "C", "B"});
+  EXPECT_FALSE(two[1]);
   EXPECT_THROW(chooseLVCentres({{}, {}}, {g[0], g[1]}, {"A", "B"}), Error);
 }
 
@@ -128,4 +135,26 @@ TEST(MarkerTracking, ALostMarkerComesBackAtTheCrossingItsNeighboursCarryItTo)
   markers.push_back(holder);
   recoverGridMarkers(markers, r[0], r[1], endo, epi, spacing, 0.3 * spacing);
   EXPECT_FALSE(markers[3].alive);
+}
+
+TEST(LVCentre, TheLineOfTheRoundestPoolsWinsAndGivesTheCentreWhereNoPoolLiesOnIt)
+{
+  // Eight slices: on the basal four only the RV is a candidate (a crescent: score 0.2, 30 px
+  // off the LV), as when the LV pool merges with its surroundings; on the apical four only
+  // the LV (score 0.8). Both lines hold four slices' candidates; the LV's score more. The
+  // basal slices then take the LV axis's crossing, not the RV.
+  std::vector<SliceGeometry> g(8);
+  for (int s = 0; s < 8; ++s) {
+    g[s].origin = {0, 0, 10.0 * s};
+    g[s].columns = g[s].rows = 100;
+  }
+  std::vector<std::vector<BloodPoolCandidate>> c(8);
+  for (int s = 0; s < 8; ++s)
+    c[s] = {s < 4 ? BloodPoolCandidate{{80, 50}, 0, 0.4, 0.6, 0.2} : BloodPoolCandidate{{50, 50}, 0, 0.9, 0.95, 0.8}};
+  const auto centres = chooseLVCentres(c, g, {"1", "2", "3", "4", "5", "6", "7", "8"});
+  for (int s = 0; s < 8; ++s) {
+    ASSERT_TRUE(centres[s]) << "slice " << s;
+    EXPECT_NEAR(centres[s]->x(), 50, 1e-6) << "slice " << s;
+    EXPECT_NEAR(centres[s]->y(), 50, 1e-6) << "slice " << s;
+  }
 }
