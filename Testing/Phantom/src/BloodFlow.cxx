@@ -5,17 +5,6 @@
 #include <cmath>
 
 namespace tagmesh::phantom {
-namespace {
-
-Eigen::Vector3d randomUnit(Random& rng)
-{
-  Eigen::Vector3d v;
-  rng.unitVector(v.x(), v.y(), v.z());
-  return v;
-}
-
-} // namespace
-
 BloodFlow makeBloodFlow(int washoutFrames, double frameMs, std::uint64_t seed)
 {
   BloodFlow f;
@@ -28,8 +17,8 @@ BloodFlow makeBloodFlow(int washoutFrames, double frameMs, std::uint64_t seed)
     f.swirl = -f.swirl;
   f.wave = rng.uniform(2.0, 4.0);
   const double wavelength = rng.uniform(40.0, 60.0);
-  f.waveVector = randomUnit(rng) / wavelength;
-  f.waveDirection = randomUnit(rng);
+  f.waveVector = rng.unitVector() / wavelength;
+  f.waveDirection = rng.unitVector();
   f.wavePhase = rng.uniform(0, 2 * M_PI);
   return f;
 }

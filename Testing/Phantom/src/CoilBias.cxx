@@ -8,13 +8,6 @@
 namespace tagmesh::phantom {
 namespace {
 
-Eigen::Vector3d randomUnit(Random& rng)
-{
-  Eigen::Vector3d v;
-  rng.unitVector(v.x(), v.y(), v.z());
-  return v;
-}
-
 double polynomial(const CoilField& f, const Eigen::Vector3d& x)
 {
   const Eigen::Vector3d d = (x - f.centre) / f.scale;
@@ -39,8 +32,8 @@ CoilField makeCoilField(const ImagingPlan& plan, double fraction, std::uint64_t 
   Random rng(hashSeed(seed, 0xc011, 1));
   // Anterior (LPS -y) chest coil, tilted at random by up to about 35 degrees.
   const double tilt = 0.7 * rng.uniform();
-  f.gradient = (Eigen::Vector3d(0, -1, 0) + tilt * randomUnit(rng)).normalized();
-  f.axis = randomUnit(rng);
+  f.gradient = (Eigen::Vector3d(0, -1, 0) + tilt * rng.unitVector()).normalized();
+  f.axis = rng.unitVector();
   f.alpha = rng.uniform(0.6, 0.85);
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (const PlannedSlice& s : plan.slices)

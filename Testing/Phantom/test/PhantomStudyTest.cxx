@@ -1,6 +1,7 @@
 // The phantom's written study: truths checked against an independent route (the forward
 // map, the images themselves), DICOM/NIfTI geometry, determinism, ExampleData provenance
 // and bad options.
+#include "PhantomTestSupport.h"
 #include "tagmesh/test/TestSupport.h"
 
 #include "tagmesh/deformation/MeshIO.h"
@@ -23,6 +24,9 @@
 namespace fs = std::filesystem;
 using namespace tagmesh;
 using namespace tagmesh::phantom;
+using tagmesh::phantom::fixtures::readAll;
+using tagmesh::phantom::fixtures::smallOptions;
+using tagmesh::phantom::fixtures::treeContents;
 
 namespace {
 
@@ -66,35 +70,6 @@ PhantomOptions exampleOptions(const StudyManifest& m)
     o.bloodWashoutFrames = std::stoi(g.at("blood_washout_frames"));
   if (has("base_descent_mm"))
     o.baseDescent = std::stod(g.at("base_descent_mm"));
-  return o;
-}
-
-std::string readAll(const fs::path& p)
-{
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::map<std::string, std::string> treeContents(const fs::path& dir)
-{
-  std::map<std::string, std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file())
-      out[fs::relative(e.path(), dir).string()] = readAll(e.path());
-  return out;
-}
-
-PhantomOptions smallOptions(std::uint64_t seed)
-{
-  PhantomOptions o;
-  o.seed = seed;
-  o.saSlices = 2;
-  o.laSlices = 1;
-  o.frames = 3;
-  o.matrix = 64;
-  o.pixelSize = 2.5;
   return o;
 }
 

@@ -1,6 +1,7 @@
 // The phantom's realism options (docs/phantom.md, "Realism options"), each checked as a
 // property of the images against the truth: the written files where the option changes
 // them, the library (truth contours, noise-free signal) where that is the sharper test.
+#include "PhantomTestSupport.h"
 #include "tagmesh/test/TestSupport.h"
 
 #include "tagmesh/deformation/MeshIO.h"
@@ -32,28 +33,10 @@
 namespace fs = std::filesystem;
 using namespace tagmesh;
 using namespace tagmesh::phantom;
+using tagmesh::phantom::fixtures::readAll;
+using tagmesh::phantom::fixtures::smallOptions;
 
 namespace {
-
-PhantomOptions tiny(std::uint64_t seed)
-{
-  PhantomOptions o;
-  o.seed = seed;
-  o.saSlices = 2;
-  o.laSlices = 1;
-  o.frames = 3;
-  o.matrix = 64;
-  o.pixelSize = 2.5;
-  return o;
-}
-
-std::string readAll(const fs::path& p)
-{
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 struct Study {
   fs::path dir;
@@ -135,7 +118,7 @@ Eigen::Vector3d jsonVector(const nlohmann::json& j) { return {j[0].get<double>()
 
 TEST(PhantomRealism, NonSquareMatrixKeepsThePlannedSliceCentres)
 {
-  PhantomOptions o = tiny(2);
+  PhantomOptions o = smallOptions(2);
   o.matrix = 80;
   o.matrixRows = 56;
   const Study s = writeAndRead(o, "matrix");
@@ -162,7 +145,7 @@ TEST(PhantomRealism, NonSquareMatrixKeepsThePlannedSliceCentres)
 
 TEST(PhantomRealism, MisregistrationShiftsEachSlicesHeartByItsRecordedVector)
 {
-  PhantomOptions o = tiny(4);
+  PhantomOptions o = smallOptions(4);
   o.matrix = 96;
   o.pixelSize = 1.5;
   const Study plain = writeAndRead(o, "misreg-plain");
@@ -231,7 +214,7 @@ TEST(PhantomRealism, MisregistrationShiftsEachSlicesHeartByItsRecordedVector)
 
 TEST(PhantomRealism, CoilBiasScalesTheUntaggedMyocardiumWithinOnePlusMinusFraction)
 {
-  PhantomOptions o = tiny(5);
+  PhantomOptions o = smallOptions(5);
   o.matrix = 96;
   o.pixelSize = 1.5;
   o.tags = false;
@@ -286,7 +269,7 @@ TEST(PhantomRealism, CoilBiasScalesTheUntaggedMyocardiumWithinOnePlusMinusFracti
 
 TEST(PhantomRealism, PapillaryMusclesDarkenTheCavityAndLeaveTheTruthAlone)
 {
-  PhantomOptions o = tiny(6);
+  PhantomOptions o = smallOptions(6);
   o.tags = false;
   o.snr = 200;
   o.saSlices = 3;
@@ -332,7 +315,7 @@ TEST(PhantomRealism, PapillaryMusclesDarkenTheCavityAndLeaveTheTruthAlone)
 
 TEST(PhantomRealism, EpicardialFatIsBrightJustOutsideTheTrueEpicardiumWhereItIsThick)
 {
-  PhantomOptions o = tiny(7);
+  PhantomOptions o = smallOptions(7);
   o.tags = false;
   o.snr = 100;
   o.saSlices = 3;
@@ -402,7 +385,7 @@ TEST(PhantomRealism, EpicardialFatIsBrightJustOutsideTheTrueEpicardiumWhereItIsT
 
 TEST(PhantomRealism, CineContrastHasBrightBloodDarkMyocardiumAndNoTags)
 {
-  PhantomOptions o = tiny(8);
+  PhantomOptions o = smallOptions(8);
   o.contrast = Contrast::Cine; // tags stays true: cine implies untagged
   o.snr = 50;
   o.matrix = 96;
@@ -501,7 +484,7 @@ TEST(PhantomRealism, SmallHeartApicalCavityIsAbout15mmAndNearlyClosesAtEndSystol
 
 TEST(PhantomRealism, BloodTagsWashOutWithinNFramesAndBendWithTheFlow)
 {
-  PhantomOptions o = tiny(9); // frames of 40 ms
+  PhantomOptions o = smallOptions(9); // frames of 40 ms
   o.frames = 20;
   o.matrix = 96;
   o.pixelSize = 1.5;
@@ -610,7 +593,7 @@ TEST(PhantomRealism, BaseDescendsTheRequestedDistanceAtEndSystole)
 
 TEST(PhantomRealism, RealismHighStudyHasConsistentTruth)
 {
-  PhantomOptions o = tiny(10);
+  PhantomOptions o = smallOptions(10);
   o.saSlices = 3;
   o.sliceGap = 20;
   o.frames = 4;

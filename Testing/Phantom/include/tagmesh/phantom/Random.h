@@ -1,6 +1,8 @@
 #pragma once
 // Deterministic random numbers, identical on every platform (std distributions are not):
 // splitmix64 for hashing seeds, xoshiro256** for streams, Box-Muller for normals.
+#include <Eigen/Core>
+
 #include <cmath>
 #include <cstdint>
 
@@ -50,19 +52,13 @@ public:
   }
 
   /// Uniform direction in 3D (rejection from the cube; draws x, y, z in that order).
-  void unitVector(double& x, double& y, double& z)
+  Eigen::Vector3d unitVector()
   {
     for (;;) {
-      x = uniform(-1, 1);
-      y = uniform(-1, 1);
-      z = uniform(-1, 1);
+      const double x = uniform(-1, 1), y = uniform(-1, 1), z = uniform(-1, 1);
       const double n = std::sqrt(x * x + y * y + z * z);
-      if (n > 0.1 && n <= 1) {
-        x /= n;
-        y /= n;
-        z /= n;
-        return;
-      }
+      if (n > 0.1 && n <= 1)
+        return Eigen::Vector3d(x, y, z) / n;
     }
   }
 

@@ -1,0 +1,45 @@
+#pragma once
+// Helpers the phantom's tests share: a small fast study's options, and a written study's
+// files as bytes (to compare two runs byte for byte).
+#include "tagmesh/phantom/PhantomOptions.h"
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+namespace tagmesh::phantom::fixtures {
+
+/// 2 SA + 1 LA slices, 3 frames, 64 x 64 pixels of 2.5 mm.
+inline PhantomOptions smallOptions(std::uint64_t seed)
+{
+  PhantomOptions o;
+  o.seed = seed;
+  o.saSlices = 2;
+  o.laSlices = 1;
+  o.frames = 3;
+  o.matrix = 64;
+  o.pixelSize = 2.5;
+  return o;
+}
+
+inline std::string readAll(const std::filesystem::path& p)
+{
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Every file under `dir` by its relative path.
+inline std::map<std::string, std::string> treeContents(const std::filesystem::path& dir)
+{
+  std::map<std::string, std::string> out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    if (e.is_regular_file())
+      out[std::filesystem::relative(e.path(), dir).string()] = readAll(e.path());
+  return out;
+}
+
+} // namespace tagmesh::phantom::fixtures
