@@ -63,7 +63,6 @@ struct Line {
 };
 
 constexpr double kInlierMm = 10.0;     // a slice's centre this close to the line is on it
-constexpr std::size_t kTopCandidates = 3;
 
 // The line's support: over the slices, the best score of a candidate within kInlierMm of it,
 // times how near it is (1 on the line, 0 at kInlierMm), summed. The LV is the roundest pool on
@@ -131,7 +130,7 @@ chooseLVCentres(const std::vector<std::vector<BloodPoolCandidate>>& candidates,
                 const std::vector<SliceGeometry>& geometry, const std::vector<std::string>& names)
 {
   std::vector<std::optional<Eigen::Vector2d>> out(candidates.size());
-  std::vector<std::vector<Eigen::Vector3d>> points(candidates.size()); // the best few, patient mm
+  std::vector<std::vector<Eigen::Vector3d>> points(candidates.size()); // patient mm
   std::vector<std::vector<double>> scores(candidates.size());
   int withCandidates = 0;
   for (std::size_t s = 0; s < candidates.size(); ++s) {
@@ -139,7 +138,7 @@ chooseLVCentres(const std::vector<std::vector<BloodPoolCandidate>>& candidates,
       continue;
     out[s] = candidates[s].front().centre;
     ++withCandidates;
-    for (std::size_t k = 0; k < std::min(kTopCandidates, candidates[s].size()); ++k) {
+    for (std::size_t k = 0; k < candidates[s].size(); ++k) {
       points[s].push_back(geometry[s].toPatient(candidates[s][k].centre.x(), candidates[s][k].centre.y()));
       scores[s].push_back(candidates[s][k].score);
     }
@@ -175,15 +174,12 @@ chooseLVCentres(const std::vector<std::vector<BloodPoolCandidate>>& candidates,
     return out; // no two slices line up along the axis: each keeps its best candidate
   const Line axis = refit(best, points);
   for (std::size_t s = 0; s < candidates.size(); ++s) {
-    double nearest = kInlierMm;
     out[s].reset();
-    for (const auto& c : candidates[s]) {
-      const double d = axis.distance(geometry[s].toPatient(c.centre.x(), c.centre.y()));
-      if (d < nearest) {
-        nearest = d;
+    for (const auto& c : candidates[s]) // the first (best) on the axis
+      if (axis.distance(geometry[s].toPatient(c.centre.x(), c.centre.y())) < kInlierMm) {
         out[s] = c.centre;
+        break;
       }
-    }
     if (!out[s]) // no pool of this slice lies on the axis: where the axis crosses the slice
       out[s] = axisCrossing(axis, geometry[s]);
   }

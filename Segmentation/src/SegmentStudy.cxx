@@ -103,9 +103,10 @@ std::optional<ShortAxisBoundary> initialBoundary(const std::vector<ContourPoint>
   return b;
 }
 
-// Blood-pool candidates of a slice at end-diastole and, when tagged, two frames later too:
-// at end-diastole the blood is tagged like the wall, and the de-tagged LV and RV pools can
-// merge into one blob between them; two frames on, the blood's tags have washed out.
+// Blood-pool candidates of a slice at end-diastole, then, when tagged, those of two frames
+// later: at end-diastole the blood is tagged like the wall, and the de-tagged LV and RV pools
+// can merge into one blob between them; two frames on, the blood's tags have washed out.
+// End-diastole's come first, so they are taken where they lie on the LV axis.
 std::vector<BloodPoolCandidate> poolCandidates(const std::vector<FloatImage>& detagged,
                                                const SliceSegmentationReport& slice, int ed, double pixelMm)
 {
@@ -115,7 +116,6 @@ std::vector<BloodPoolCandidate> poolCandidates(const std::vector<FloatImage>& de
     return c;
   const std::vector<BloodPoolCandidate> later = bloodPoolCandidates(detagged[(ed + 2) % frames], pixelMm);
   c.insert(c.end(), later.begin(), later.end());
-  std::stable_sort(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
   return c;
 }
 

@@ -24,13 +24,13 @@ struct BloodPoolCandidate {
 /// Bright round regions of a de-tagged short-axis image, best first.
 std::vector<BloodPoolCandidate> bloodPoolCandidates(const FloatImage& detagged, double pixelMm);
 
-/// One centre (pixels) per slice. With fewer than three slices having a candidate, each
-/// slice's best candidate (none without one: it is left out). Otherwise along the LV axis:
-/// of the lines through two slices' candidates (each slice's best three), within 30 degrees
-/// of the first slice's normal, the one whose slices' best candidates within 10 mm of it
-/// score most in sum (each score weighted by 1 - distance / 10 mm), refitted through those; each slice takes its candidate nearest that
-/// axis within 10 mm, else the point where the axis crosses it (none off the image). Throws
-/// Error when no slice has a candidate.
+/// One centre (pixels) per slice; each slice's candidates in order of preference. With fewer
+/// than three slices having a candidate, each slice's first (none without one: it is left
+/// out). Otherwise along the LV axis: of the lines through two slices' candidates, within 30
+/// degrees of the first slice's normal, the one whose slices' best candidates within 10 mm
+/// of it score most in sum (each score weighted by 1 - distance / 10 mm), refitted through
+/// those; each slice takes its first candidate within 10 mm of that axis, else the point
+/// where the axis crosses it (none off the image). Throws Error when no slice has one.
 std::vector<std::optional<Eigen::Vector2d>>
 chooseLVCentres(const std::vector<std::vector<BloodPoolCandidate>>& candidates,
                 const std::vector<SliceGeometry>& geometry, const std::vector<std::string>& names);
