@@ -24,6 +24,7 @@
 namespace fs = std::filesystem;
 using namespace tagmesh;
 using namespace tagmesh::phantom;
+using tagmesh::phantom::fixtures::distanceToPolygon;
 using tagmesh::phantom::fixtures::readAll;
 using tagmesh::phantom::fixtures::smallOptions;
 using tagmesh::phantom::fixtures::treeContents;
@@ -81,17 +82,6 @@ Eigen::MatrixX2d planar(const std::vector<ContourPoint>& pts, const SliceGeometr
     P.row(k) << p[0], p[1];
   }
   return P;
-}
-
-double distanceToPolygon(const Eigen::MatrixX2d& P, const Eigen::Vector2d& p)
-{
-  double best = 1e300;
-  for (Eigen::Index i = 0, j = P.rows() - 1; i < P.rows(); j = i++) {
-    const Eigen::Vector2d a = P.row(j).transpose(), b = P.row(i).transpose();
-    const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
-    best = std::min(best, (a + t * (b - a) - p).norm());
-  }
-  return best;
 }
 
 double bilinear(const SliceImage& img, int frame, double u, double v)

@@ -1,7 +1,11 @@
 #pragma once
-// Helpers the phantom's tests share: a small fast study's options, and a written study's
-// files as bytes (to compare two runs byte for byte).
+// Helpers the phantom's tests share: a small fast study's options, a written study's files
+// as bytes (to compare two runs byte for byte), and a point's distance to a polygon.
 #include "tagmesh/phantom/PhantomOptions.h"
+
+#include <Eigen/Core>
+
+#include <algorithm>
 
 #include <filesystem>
 #include <fstream>
@@ -40,6 +44,18 @@ inline std::map<std::string, std::string> treeContents(const std::filesystem::pa
     if (e.is_regular_file())
       out[std::filesystem::relative(e.path(), dir).string()] = readAll(e.path());
   return out;
+}
+
+/// Distance (pixels) from p to the closed polygon P (rows: vertices).
+inline double distanceToPolygon(const Eigen::MatrixX2d& P, const Eigen::Vector2d& p)
+{
+  double best = 1e300;
+  for (Eigen::Index i = 0, j = P.rows() - 1; i < P.rows(); j = i++) {
+    const Eigen::Vector2d a = P.row(j).transpose(), b = P.row(i).transpose();
+    const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (a + t * (b - a) - p).norm());
+  }
+  return best;
 }
 
 } // namespace tagmesh::phantom::fixtures

@@ -33,6 +33,7 @@
 namespace fs = std::filesystem;
 using namespace tagmesh;
 using namespace tagmesh::phantom;
+using tagmesh::phantom::fixtures::distanceToPolygon;
 using tagmesh::phantom::fixtures::readAll;
 using tagmesh::phantom::fixtures::smallOptions;
 
@@ -87,17 +88,6 @@ Eigen::MatrixX2d planeMm(const TruthContour& c, const SliceGeometry& g)
   for (Eigen::Index k = 0; k < c.points.rows(); ++k)
     pts.push_back(c.points.row(k).transpose());
   return planeMm(pts, g);
-}
-
-double distanceToPolygon(const Eigen::MatrixX2d& P, const Eigen::Vector2d& p)
-{
-  double best = 1e300;
-  for (Eigen::Index i = 0, j = P.rows() - 1; i < P.rows(); j = i++) {
-    const Eigen::Vector2d a = P.row(j).transpose(), b = P.row(i).transpose();
-    const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
-    best = std::min(best, (a + t * (b - a) - p).norm());
-  }
-  return best;
 }
 
 /// Pixel centre (u, v) in slice-plane millimetres.
