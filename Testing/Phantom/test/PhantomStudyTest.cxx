@@ -24,6 +24,7 @@
 namespace fs = std::filesystem;
 using namespace tagmesh;
 using namespace tagmesh::phantom;
+using tagmesh::phantom::fixtures::bilinear;
 using tagmesh::phantom::fixtures::distanceToPolygon;
 using tagmesh::phantom::fixtures::readAll;
 using tagmesh::phantom::fixtures::smallOptions;
@@ -82,15 +83,6 @@ Eigen::MatrixX2d planar(const std::vector<ContourPoint>& pts, const SliceGeometr
     P.row(k) << p[0], p[1];
   }
   return P;
-}
-
-double bilinear(const SliceImage& img, int frame, double u, double v)
-{
-  const int u0 = static_cast<int>(std::floor(u)), v0 = static_cast<int>(std::floor(v));
-  const double a = u - u0, b = v - v0;
-  auto at = [&](int x, int y) { return static_cast<double>(img.at(frame, x, y)); };
-  return (1 - a) * (1 - b) * at(u0, v0) + a * (1 - b) * at(u0 + 1, v0) + (1 - a) * b * at(u0, v0 + 1) +
-         a * b * at(u0 + 1, v0 + 1);
 }
 
 } // namespace

@@ -1,11 +1,14 @@
 #pragma once
 // Helpers the phantom's tests share: a small fast study's options, a written study's files
-// as bytes (to compare two runs byte for byte), and a point's distance to a polygon.
+// as bytes (to compare two runs byte for byte), a point's distance to a polygon, and an
+// image sampled between pixels.
 #include "tagmesh/phantom/PhantomOptions.h"
+#include "tagmesh/segmentation/SliceImage.h"
 
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <cmath>
 
 #include <filesystem>
 #include <fstream>
@@ -56,6 +59,16 @@ inline double distanceToPolygon(const Eigen::MatrixX2d& P, const Eigen::Vector2d
     best = std::min(best, (a + t * (b - a) - p).norm());
   }
   return best;
+}
+
+/// Bilinear sample of `frame` at pixel (u, v); (u + 1, v + 1) must lie inside the image.
+inline double bilinear(const SliceImage& img, int frame, double u, double v)
+{
+  const int u0 = static_cast<int>(std::floor(u)), v0 = static_cast<int>(std::floor(v));
+  const double a = u - u0, b = v - v0;
+  auto at = [&](int x, int y) { return static_cast<double>(img.at(frame, x, y)); };
+  return (1 - a) * (1 - b) * at(u0, v0) + a * (1 - b) * at(u0 + 1, v0) + (1 - a) * b * at(u0, v0 + 1) +
+         a * b * at(u0 + 1, v0 + 1);
 }
 
 } // namespace tagmesh::phantom::fixtures

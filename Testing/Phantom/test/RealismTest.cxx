@@ -33,6 +33,7 @@
 namespace fs = std::filesystem;
 using namespace tagmesh;
 using namespace tagmesh::phantom;
+using tagmesh::phantom::fixtures::bilinear;
 using tagmesh::phantom::fixtures::distanceToPolygon;
 using tagmesh::phantom::fixtures::readAll;
 using tagmesh::phantom::fixtures::smallOptions;
@@ -92,15 +93,6 @@ Eigen::MatrixX2d planeMm(const TruthContour& c, const SliceGeometry& g)
 
 /// Pixel centre (u, v) in slice-plane millimetres.
 Eigen::Vector2d pixelMm(const SliceGeometry& g, int u, int v) { return {u * g.columnSpacing, v * g.rowSpacing}; }
-
-double bilinear(const SliceImage& img, int frame, double u, double v)
-{
-  const int u0 = static_cast<int>(std::floor(u)), v0 = static_cast<int>(std::floor(v));
-  const double a = u - u0, b = v - v0;
-  auto at = [&](int x, int y) { return static_cast<double>(img.at(frame, x, y)); };
-  return (1 - a) * (1 - b) * at(u0, v0) + a * (1 - b) * at(u0 + 1, v0) + (1 - a) * b * at(u0, v0 + 1) +
-         a * b * at(u0 + 1, v0 + 1);
-}
 
 Eigen::Vector3d jsonVector(const nlohmann::json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
 
