@@ -59,6 +59,10 @@ foreach(module IN LISTS TAGMESH_MODULES)
   tagmesh_module(${module})
 endforeach()
 
+# ITK 5.2 brings its own copy of Eigen: the translation units that include ITK headers are
+# compiled alone in a unity build (CMAKE_UNITY_BUILD, scripts/test.sh), never beside ours.
+set_source_files_properties(Segmentation/src/ItkImageFiles.cxx Segmentation/test/ItkFiltersTest.cxx
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # Debian's ITK 5.2 recognises GCC only (itk_compiler_detection.h); under clang (the fuzzing
 # build) the translation units that include ITK headers present themselves as GCC 9.
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")

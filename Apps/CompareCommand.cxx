@@ -5,6 +5,7 @@
 #include "tagmesh/segmentation/CsvTable.h"
 #include "tagmesh/segmentation/Error.h"
 #include "tagmesh/segmentation/SegmentationAgreement.h"
+#include "tagmesh/segmentation/Median.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -16,14 +17,6 @@ namespace fs = std::filesystem;
 
 namespace tagmesh::app {
 namespace {
-
-double median(std::vector<double> v)
-{
-  if (v.empty())
-    return 0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 } // namespace
 

@@ -4,7 +4,7 @@
 # process so that its peak memory is recorded. Usage: bash scripts/benchmark-deformation.sh [--quick]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+bash scripts/configure.sh
 cmake --build build --target TagMeshDeformationBenchmarks
 bench=build/Testing/Benchmarks/TagMeshDeformationBenchmarks
 "$bench" --benchmark_filter='BM_(FourFilter|FourFilterWithPass1|ThinPlateSpline|CgalArap)/'

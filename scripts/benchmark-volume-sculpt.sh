@@ -4,6 +4,6 @@
 # and docs/texture-deformation.md quote them. Usage: bash scripts/benchmark-volume-sculpt.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+bash scripts/configure.sh
 cmake --build build --target TagMeshVolumeSculptBenchmarks
 build/Testing/Benchmarks/TagMeshVolumeSculptBenchmarks "$@"

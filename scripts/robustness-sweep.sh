@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 work=${1:-sweep-output}
 shift || true
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+bash scripts/configure.sh
 cmake --build build --target tagmesh TagMeshRobustnessSweep
 mkdir -p "$work/bin"
 work=$(cd "$work" && pwd)

@@ -15,6 +15,7 @@ bash scripts/install-deps.sh
 lines='-O2 -gline-tables-only -DNDEBUG'
 CC=clang CXX=clang++ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="$lines" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$lines" \
+  -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=8 \
   -DTAGMESH_SANITIZE=address,undefined -DTAGMESH_BUILD_FUZZERS=ON -DTAGMESH_BUILD_BENCHMARKS=OFF \
   -DTAGMESH_TEST_TIMEOUT=1500 >/dev/null
 cmake --build build-asan

@@ -3,6 +3,7 @@
 #include "tagmesh/landmarks/LVFrame.h"
 #include "tagmesh/landmarks/PlanarPolygon.h"
 #include "tagmesh/segmentation/Error.h"
+#include "tagmesh/segmentation/Median.h"
 
 #include <vtkCleanPolyData.h>
 #include <vtkFloatArray.h>
@@ -55,12 +56,6 @@ struct WallVolume {
     return (1 - w) * images[k - 1][pixel] + w * images[k][pixel];
   }
 };
-
-double median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
 
 } // namespace
 

@@ -2,6 +2,8 @@
 
 #include "tagmesh/landmarks/PlaneCut.h"
 #include "tagmesh/segmentation/Error.h"
+#include "tagmesh/segmentation/LVAxis.h"
+#include "tagmesh/segmentation/Median.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -30,15 +32,9 @@ Eigen::Vector3d principalDirection(const std::vector<Eigen::Vector3d>& pts, Eige
   return principalAxes(pts, mean).col(2);
 }
 
-double median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
 // The usual orientation of the LV in patient LPS: apex anterior, inferior and to the left,
 // so apex -> base points right, posterior and superior.
-const Eigen::Vector3d kAnatomicalApexToBase = Eigen::Vector3d(-1, 1, 1).normalized();
+const Eigen::Vector3d kAnatomicalApexToBase = -anatomicalApexDirection();
 
 } // namespace
 

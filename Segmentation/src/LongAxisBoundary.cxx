@@ -1,6 +1,7 @@
 #include "tagmesh/segmentation/LongAxisBoundary.h"
 
 #include "tagmesh/segmentation/Error.h"
+#include "tagmesh/segmentation/Median.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -143,6 +144,37 @@ ShortAxisBoundary longAxisBoundary(const FloatImage& detagged, const Eigen::Vect
     cutAtBaseLine(e0, e1, apexDirection, b);
   }
   return b;
+}
+
+std::optional<Eigen::Vector2d> poolEndAlong(const FloatImage& detagged, const Eigen::Vector2d& start,
+                                            const Eigen::Vector2d& direction, double pixelMm, double level,
+                                            double maxMm)
+{
+  const Eigen::Vector2d across(-direction.y(), direction.x());
+  std::vector<double> core;
+  for (double dy = -2; dy <= 2; dy += 1)
+    for (double dx = -2; dx <= 2; dx += 1)
+      if (detagged.inside(start.x() + dx, start.y() + dy))
+        core.push_back(detagged.sample(start.x() + dx, start.y() + dy));
+  const double cut = level * median(core);
+  int below = 0;
+  for (double s = 0.5; s * pixelMm <= maxMm; s += 0.5) {
+    double sum = 0;
+    int n = 0;
+    for (int k = -2; k <= 2; ++k) {
+      const Eigen::Vector2d p = start + s * direction + k * across;
+      if (detagged.inside(p.x(), p.y())) {
+        sum += detagged.sample(p.x(), p.y());
+        ++n;
+      }
+    }
+    if (n == 0)
+      return std::nullopt; // off the image
+    below = sum / n < cut ? below + 1 : 0;
+    if (below == 3)
+      return start + (s - 1.0) * direction;
+  }
+  return std::nullopt;
 }
 
 } // namespace tagmesh

@@ -2,12 +2,12 @@
 
 #include "tagmesh/segmentation/Error.h"
 #include "tagmesh/segmentation/FloatImage.h"
+#include "tagmesh/segmentation/LVAxis.h"
 #include "tagmesh/segmentation/LVCentre.h"
 #include "tagmesh/segmentation/LongAxisBoundary.h"
 #include "tagmesh/segmentation/MarkerTracking.h"
 #include "tagmesh/segmentation/TagSuppression.h"
-
-#include <Eigen/Eigenvalues>
+#include "tagmesh/segmentation/Median.h"
 
 #include <algorithm>
 #include <cmath>
@@ -32,14 +32,6 @@ void appendContour(std::vector<ContourPoint>& out, const StudyImage& s, int fram
   }
 }
 
-double median(std::vector<double> v)
-{
-  if (v.empty())
-    return 0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
 // The image divided by its de-tagged version: the tag modulation alone, so that edges of the
 // anatomy (bright blood against the wall) do not pull the Gabor phase near the boundaries.
 FloatImage tagModulation(const FloatImage& image, const FloatImage& detagged)
@@ -52,6 +44,16 @@ FloatImage tagModulation(const FloatImage& image, const FloatImage& detagged)
   for (std::size_t k = 0; k < out.data.size(); ++k)
     out.data[k] = image.data[k] / std::max(detagged.data[k], floor);
   return out;
+}
+
+// Median distance (mm) between the epicardium and the endocardium along their shared rays.
+double wallThicknessMm(const ShortAxisBoundary& b, double pixelMm)
+{
+  std::vector<double> t;
+  if (b.endo.points.size() == b.epi.points.size())
+    for (std::size_t k = 0; k < b.endo.points.size(); ++k)
+      t.push_back((b.epi.points[k] - b.endo.points[k]).norm() * pixelMm);
+  return median(t);
 }
 
 // Frames in the order they are segmented: end-diastole first, then on through the cycle.
@@ -214,22 +216,39 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     }
   const std::vector<std::optional<Eigen::Vector2d>> centres = chooseLVCentres(candidates, geometry, names);
 
-  // Contours through the cycle, each frame seeded by the previous one.
+  // Contours through the cycle, each frame seeded by the previous one: end-diastole on every
+  // slice first, so that a wall far thinner than the others' can be searched again.
   std::vector<std::vector<ShortAxisBoundary>> bounds(sa.size(), std::vector<ShortAxisBoundary>(frames));
+  const int ed = study.endDiastolicFrame;
+  auto segmentFrame = [&](std::size_t i, int f, const ShortAxisBoundary* previous, const ShortAxisBoundaryOptions& bo) {
+    const Eigen::Vector2d c = previous && !previous->endo.empty() ? contourCentroid(previous->endo)
+                                                                  : (previous ? previous->centre : *centres[i]);
+    bounds[i][f] = shortAxisBoundary(detagged[sa[i]][f], c, pixelSize(study.slices[sa[i]].image.geometry), bo, previous);
+  };
+  std::vector<double> walls;
+  for (std::size_t i = 0; i < sa.size(); ++i)
+    if (centres[i]) {
+      out.slices[sa[i]].centre = *centres[i];
+      segmentFrame(i, ed, initial[i] ? &*initial[i] : nullptr, o.boundary);
+      walls.push_back(wallThicknessMm(bounds[i][ed], pixelSize(study.slices[sa[i]].image.geometry)));
+    }
+  const double typicalWall = median(walls);
+  for (std::size_t i = 0; i < sa.size() && walls.size() >= 3; ++i)
+    if (centres[i] && !initial[i] &&
+        wallThicknessMm(bounds[i][ed], pixelSize(study.slices[sa[i]].image.geometry)) < o.thinWallRatio * typicalWall) {
+      ShortAxisBoundaryOptions bo = o.boundary;
+      bo.expectedWallMm = typicalWall;
+      segmentFrame(i, ed, nullptr, bo);
+    }
   for (std::size_t i = 0; i < sa.size(); ++i) {
-    const std::size_t s = sa[i];
-    const double px = pixelSize(study.slices[s].image.geometry);
     if (!centres[i])
       continue; // its frames are left out below, with the reason
-    out.slices[s].centre = *centres[i];
-    const ShortAxisBoundary* previous = initial[i] ? &*initial[i] : nullptr;
-    for (int f : frameOrder(study.endDiastolicFrame, frames)) {
-      const Eigen::Vector2d c = previous && !previous->endo.empty() ? contourCentroid(previous->endo)
-                                                                    : (previous ? previous->centre : *centres[i]);
-      bounds[i][f] = shortAxisBoundary(detagged[s][f], c, px, o.boundary, previous);
-      previous = &bounds[i][f];
-      step(study.slices[s].name + " contours");
-    }
+    step(study.slices[sa[i]].name + " contours");
+    for (int f : frameOrder(ed, frames))
+      if (f != ed) {
+        segmentFrame(i, f, &bounds[i][(f + frames - 1) % frames], o.boundary);
+        step(study.slices[sa[i]].name + " contours");
+      }
   }
   // A slice above the base shows a darker ring (no myocardium), one beyond the apex or on
   // another structure a darker "pool" than the LV blood of the other slices: compare.
@@ -280,31 +299,23 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     for (int f : frameOrder(study.endDiastolicFrame, frames)) {
       std::vector<Eigen::Vector3d> c;
       std::vector<double> area;
+      Eigen::Vector3d saNormal = Eigen::Vector3d::UnitZ();
       for (std::size_t i = 0; i < saCount; ++i)
-        if (i < saCount && keep[i][f] && !bounds[i][f].endo.empty()) {
-          c.push_back(study.slices[sa[i]].image.geometry.toPatient(contourCentroid(bounds[i][f].endo).x(),
-                                                                   contourCentroid(bounds[i][f].endo).y()));
+        if (keep[i][f] && !bounds[i][f].endo.empty()) {
+          const SliceGeometry& gi = study.slices[sa[i]].image.geometry;
+          const Eigen::Vector2d m = contourCentroid(bounds[i][f].endo);
+          c.push_back(gi.toPatient(m.x(), m.y()));
           area.push_back(contourArea(bounds[i][f].endo));
+          saNormal = gi.normal();
         }
-      if (c.size() < 2) {
-        ++out.slices[s].leftOut["fewer than two short-axis contours give the LV axis"];
+      const std::optional<LVAxis> lvAxis = lvAxisFromShortAxis(c, area, saNormal);
+      if (!lvAxis) {
+        ++out.slices[s].leftOut["no short-axis contour gives the LV axis"];
         previous.reset();
         continue;
       }
-      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-      for (const auto& x : c)
-        mean += x / static_cast<double>(c.size());
-      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-      for (const auto& x : c)
-        cov += (x - mean) * (x - mean).transpose();
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-      Eigen::Vector3d axis = eig.eigenvectors().col(2);
-      // Towards the apex the cavity shrinks.
-      double corr = 0;
-      for (std::size_t k = 0; k < c.size(); ++k)
-        corr += (c[k] - mean).dot(axis) * area[k];
-      if (corr > 0)
-        axis = -axis;
+      const Eigen::Vector3d& mean = lvAxis->point;
+      const Eigen::Vector3d& axis = lvAxis->towardsApex;
       const Eigen::Vector3d pc = g.toPixel(mean), pa = g.toPixel(mean + 10 * axis);
       const Eigen::Vector2d dir = (pa - pc).head<2>();
       const char* reason = nullptr;
@@ -319,7 +330,13 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
         previous.reset();
         continue;
       }
-      const ShortAxisBoundary b = longAxisBoundary(detagged[s][f], pc.head<2>(), dir.normalized(), pixelSize(g),
+      // The rays start mid-cavity: with one SA slice (its centre may lie near the base), half
+      // way from it to the apical endocardium along the axis.
+      Eigen::Vector2d origin = pc.head<2>();
+      if (c.size() == 1)
+        if (const auto apex = poolEndAlong(detagged[s][f], origin, dir.normalized(), pixelSize(g)))
+          origin = 0.5 * (origin + *apex);
+      const ShortAxisBoundary b = longAxisBoundary(detagged[s][f], origin, dir.normalized(), pixelSize(g),
                                                    o.longAxis, previous ? &*previous : nullptr);
       if (b.endo.empty() || b.epi.empty()) {
         ++out.slices[s].leftOut["no wall found along the LV axis"];

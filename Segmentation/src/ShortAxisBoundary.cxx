@@ -3,6 +3,7 @@
 #include "Fourier.h"
 #include "tagmesh/segmentation/Error.h"
 #include "tagmesh/segmentation/PolarPath.h"
+#include "tagmesh/segmentation/Median.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -11,14 +12,6 @@
 
 namespace tagmesh {
 namespace {
-
-double median(std::vector<double> v)
-{
-  if (v.empty())
-    return 0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
 
 constexpr double kFar = 1e6; // cost of a forbidden sample
 
@@ -162,7 +155,7 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
   // Two passes: the second pulls each ray's thickness towards the first pass's median
   // thickness (myocardium is about as thick all round), against weak edges of neighbours.
   std::vector<int> wall;
-  double typicalThickness = -1;
+  double typicalThickness = o.expectedWallMm > 0 ? o.expectedWallMm / pixelMm / dr : -1;
   for (int pass = 0; pass < 2; ++pass) {
     std::vector<std::vector<double>> C(K, std::vector<double>(tMax + 1, kFar));
     for (int k = 0; k < K; ++k) {

@@ -1,4 +1,5 @@
 #include "tagmesh/segmentation/TagCrossings.h"
+#include "tagmesh/segmentation/Median.h"
 
 #include <Eigen/Dense>
 
@@ -21,14 +22,6 @@ bool insidePolygon(const Contour2D& c, const Eigen::Vector2d& p)
       in = !in;
   }
   return in;
-}
-
-double median(std::vector<double> v)
-{
-  if (v.empty())
-    return 0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 // `tagmesh segment`: outputs on the example study, and refusals that leave nothing behind.
 #include "tagmesh/segmentation/ContourTable.h"
 #include "tagmesh/segmentation/MarkerTable.h"
+#include "tagmesh/segmentation/SegmentationAgreement.h"
 #include "tagmesh/segmentation/SliceImageIO.h"
 #include "tagmesh/test/TestSupport.h"
 
@@ -118,4 +119,60 @@ TEST(SegmentCommand, ALocaliserAndAnRVViewAreLeftOutAndReported)
     }
   }
   EXPECT_EQ(saWithContours, 7);
+}
+
+TEST(SegmentCommand, AStudyWithOneShortAxisSliceStillGivesItsLongAxisContours)
+{
+  // One SA slice gives no line through cavity centres: the LV axis is its normal through the
+  // cavity, oriented by anatomy. The long-axis slices were left out whole before.
+  for (int seed : {25910, 36266, 7}) {
+    const fs::path dir = test::tempDir("segment-one-sa-" + std::to_string(seed));
+    const auto p = test::runTagmesh("phantom --seed " + std::to_string(seed) +
+                                    " --sa-slices 1 --la-slices 2 --frames 3 --matrix 160 --pixel-size 1.6 -o " +
+                                    (dir / "study").string());
+    ASSERT_EQ(p.exitCode, 0) << p.err;
+    const auto r = test::runTagmesh("segment " + (dir / "study").string() + " --no-markers --no-pictures -o " +
+                                    (dir / "out").string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto truth = readContours(dir / "study/truth/contours.csv");
+    int scored = 0;
+    for (const ContourAgreement& a : compareContours(readContours(dir / "out/contours.csv"), truth)) {
+      if (a.slice.rfind("LA", 0) != 0 || !a.inReference)
+        continue;
+      ++scored;
+      ASSERT_TRUE(a.inResult) << "seed " << seed << " " << a.slice << " frame " << a.frame;
+      EXPECT_LE(a.endoDistance, 1.5) << "seed " << seed << " " << a.slice << " frame " << a.frame;
+      EXPECT_LE(a.epiDistance, 1.5) << "seed " << seed << " " << a.slice << " frame " << a.frame;
+    }
+    EXPECT_EQ(scored, 6) << "seed " << seed; // 2 LA slices x 3 frames
+  }
+}
+
+TEST(SegmentCommand, AnApicalWallIsNotTheTailOfTheCavityEdge)
+{
+  // 1.3 mm pixels, 8 mm slab: at the apex the cavity edge is blurred over 4 px, and its noisy
+  // tail, 2 px out, was the strongest edge beyond the 3 mm minimum wall. Seed 76084's apical
+  // slice had its epicardium 8 px inside the truth's (Dice 0.10); searched again towards the
+  // other slices' wall thickness it is within 2.5 px on every slice of these seeds.
+  for (int seed : {76084, 11, 202, 3003}) {
+    const fs::path dir = test::tempDir("segment-apical-wall-" + std::to_string(seed));
+    const auto p = test::runTagmesh("phantom --seed " + std::to_string(seed) +
+                                    " --snr 14.7 --sa-slices 9 --la-slices 0 --frames 2 --pixel-size 1.324"
+                                    " --matrix 242 249 --tag-spacing 7.921 --tag-angle 29.443 -o " +
+                                    (dir / "study").string());
+    ASSERT_EQ(p.exitCode, 0) << p.err;
+    const auto r = test::runTagmesh("segment " + (dir / "study").string() + " --no-markers --no-pictures -o " +
+                                    (dir / "out").string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    int scored = 0;
+    for (const ContourAgreement& a : compareContours(readContours(dir / "out/contours.csv"),
+                                                     readContours(dir / "study/truth/contours.csv"))) {
+      if (a.slice.rfind("SA", 0) != 0 || !a.inReference || !a.inResult)
+        continue;
+      ++scored;
+      EXPECT_LE(a.epiDistance, 2.5) << "seed " << seed << " " << a.slice << " frame " << a.frame;
+      EXPECT_GE(a.dice, 0.7) << "seed " << seed << " " << a.slice << " frame " << a.frame;
+    }
+    EXPECT_GE(scored, 14) << "seed " << seed;
+  }
 }

@@ -5,6 +5,7 @@
 #include "tagmesh/segmentation/Error.h"
 #include "tagmesh/segmentation/SegmentStudy.h"
 #include "tagmesh/segmentation/SegmentationAgreement.h"
+#include "tagmesh/test/TestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -14,8 +15,6 @@ namespace fs = std::filesystem;
 using namespace tagmesh;
 
 namespace {
-
-const fs::path kStudy = fs::path(TAGMESH_SOURCE_DIR) / "ExampleData/study";
 
 // SA04 alone, its first four frames: a single-slice study as population studies acquire.
 Study singleSlice(const Study& full)
@@ -56,8 +55,8 @@ std::vector<ContourPoint> roughContours(const std::vector<ContourPoint>& truth, 
 
 TEST(InitialContours, RoughStartContoursAreRefinedToTheTruth)
 {
-  const Study study = singleSlice(loadStudy(kStudy));
-  const auto truth = readContours(kStudy / "truth/contours.csv");
+  const Study study = singleSlice(loadStudy(test::kExampleStudy));
+  const auto truth = readContours(test::kExampleStudy / "truth/contours.csv");
   SegmentationOptions o;
   o.markers = false;
   o.initialContours = roughContours(truth, "SA04", 2.0);
@@ -85,8 +84,8 @@ TEST(InitialContours, RoughStartContoursAreRefinedToTheTruth)
 
 TEST(InitialContours, ContoursThatDoNotFitTheStudyAreRefused)
 {
-  const Study study = singleSlice(loadStudy(kStudy));
-  const auto truth = readContours(kStudy / "truth/contours.csv");
+  const Study study = singleSlice(loadStudy(test::kExampleStudy));
+  const auto truth = readContours(test::kExampleStudy / "truth/contours.csv");
   SegmentationOptions o;
   o.markers = false;
   auto expectRefusal = [&](std::vector<ContourPoint> c, const std::string& fragment) {

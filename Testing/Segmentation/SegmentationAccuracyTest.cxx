@@ -4,6 +4,7 @@
 // acceptance figures of the segmentation stage.
 #include "tagmesh/segmentation/SegmentStudy.h"
 #include "tagmesh/segmentation/SegmentationAgreement.h"
+#include "tagmesh/test/TestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -16,9 +17,7 @@ using namespace tagmesh;
 
 namespace {
 
-const fs::path kStudy = fs::path(TAGMESH_SOURCE_DIR) / "ExampleData/study";
-
-double median(std::vector<double> v)
+double medianOrFar(std::vector<double> v)
 {
   if (v.empty())
     return 1e9;
@@ -40,12 +39,12 @@ double pixelDistance(const MarkerPoint& a, const MarkerPoint& b) { return std::h
 
 TEST(SegmentationAccuracy, PhantomStudyMeetsTheAcceptanceBounds)
 {
-  const Study study = loadStudy(kStudy);
+  const Study study = loadStudy(test::kExampleStudy);
   const StudySegmentation seg = segmentStudy(study);
   ASSERT_EQ(seg.endDiastolicFrame, 0);
   ASSERT_EQ(seg.endSystolicFrame, 7); // 280 ms of 800 ms, the phantom's end-systole
-  const auto truthContours = readContours(kStudy / "truth/contours.csv");
-  const auto truthMarkers = readMarkers(kStudy / "truth/markers.csv");
+  const auto truthContours = readContours(test::kExampleStudy / "truth/contours.csv");
+  const auto truthMarkers = readMarkers(test::kExampleStudy / "truth/markers.csv");
 
   // Contours: every SA slice the truth has at ED and ES.
   int scored = 0, scoredLA = 0;
@@ -84,7 +83,7 @@ TEST(SegmentationAccuracy, PhantomStudyMeetsTheAcceptanceBounds)
   ASSERT_GT(ref, 200);
   EXPECT_GE(static_cast<double>(matched) / ref, 0.90) << "recall";
   EXPECT_GE(static_cast<double>(matched) / res, 0.95) << "precision";
-  EXPECT_LE(median(errors), 0.3) << "median localisation error at ED, pixels";
+  EXPECT_LE(medianOrFar(errors), 0.3) << "median localisation error at ED, pixels";
 
   // Tracking: each ED marker paired with its true marker keeps that identity; wherever the
   // truth still has the marker, ours must be there and within the pairing radius.
@@ -117,9 +116,9 @@ TEST(SegmentationAccuracy, PhantomStudyMeetsTheAcceptanceBounds)
     }
   ASSERT_GT(expected, 1000);
   EXPECT_GE(static_cast<double>(kept) / expected, 0.85) << "markers kept through the cycle";
-  EXPECT_LE(median(esErrors), 0.5) << "median error at ES, pixels";
+  EXPECT_LE(medianOrFar(esErrors), 0.5) << "median error at ES, pixels";
   std::printf("contours: %d slice frames scored, Dice >= %.3f, SA distance <= %.3f px, LA <= %.3f px; "
               "ED markers: recall %.3f precision %.3f median %.3f px; tracked: kept %.3f, ES median %.3f px\n",
-              scored, minDice, maxSa, maxLa, double(matched) / ref, double(matched) / res, median(errors),
-              double(kept) / expected, median(esErrors));
+              scored, minDice, maxSa, maxLa, double(matched) / ref, double(matched) / res, medianOrFar(errors),
+              double(kept) / expected, medianOrFar(esErrors));
 }

@@ -1,6 +1,7 @@
 #include "tagmesh/phantom/CavityStructures.h"
 
 #include "tagmesh/phantom/Random.h"
+#include "tagmesh/phantom/Degrees.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +9,6 @@
 namespace tagmesh::phantom {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 double wrapAngle(double a) { return std::remainder(a, 2 * M_PI); }
 

@@ -1,6 +1,7 @@
 #include "tagmesh/phantom/EpicardialFat.h"
 
 #include "tagmesh/phantom/Random.h"
+#include "tagmesh/phantom/Degrees.h"
 
 #include <algorithm>
 #include <cmath>
@@ -19,7 +20,6 @@ EpicardialFat makeEpicardialFat(double maxMm, double rvHalfWidth, std::uint64_t 
   f.maxMm = maxMm;
   f.avZ = rng.uniform(-4.0, -1.0);
   f.avWidth = rng.uniform(6.0, 9.0);
-  constexpr double kDeg = M_PI / 180.0;
   f.grooveAnterior = M_PI + rvHalfWidth + rng.uniform(-5, 5) * kDeg;
   f.grooveInferior = M_PI - rvHalfWidth + rng.uniform(-5, 5) * kDeg;
   f.grooveWidth = rng.uniform(10, 15) * kDeg;

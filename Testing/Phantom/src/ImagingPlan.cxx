@@ -1,6 +1,7 @@
 #include "tagmesh/phantom/ImagingPlan.h"
 
 #include "tagmesh/phantom/Random.h"
+#include "tagmesh/phantom/Degrees.h"
 
 #include <cmath>
 #include <cstdio>
@@ -8,7 +9,6 @@
 namespace tagmesh::phantom {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 std::string sliceName(const char* role, int k)
 {

@@ -1,6 +1,7 @@
 #include "tagmesh/phantom/SubjectHeart.h"
 
 #include "tagmesh/phantom/Random.h"
+#include "tagmesh/phantom/Degrees.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +9,6 @@
 namespace tagmesh::phantom {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 
 Eigen::Matrix3d rotationAbout(const Eigen::Vector3d& axis, double angle)
 {

@@ -6,6 +6,8 @@
 // and mediastinum).
 #include "tagmesh/segmentation/ShortAxisBoundary.h"
 
+#include <optional>
+
 namespace tagmesh {
 
 struct LongAxisBoundaryOptions {
@@ -31,5 +33,13 @@ ShortAxisBoundary longAxisBoundary(const FloatImage& detagged, const Eigen::Vect
                                    const Eigen::Vector2d& apexDirection, double pixelMm,
                                    const LongAxisBoundaryOptions& options = {},
                                    const ShortAxisBoundary* previous = nullptr);
+
+/// Where the blood pool ends along `direction` (pixels, unit) from `start` inside it: the first
+/// of three steps of half a pixel whose intensity, averaged over 5 pixels across the line, is
+/// under `level` (a fraction) of the pool's median within 2 pixels of `start`. No end within
+/// `maxMm`: nothing.
+std::optional<Eigen::Vector2d> poolEndAlong(const FloatImage& detagged, const Eigen::Vector2d& start,
+                                            const Eigen::Vector2d& direction, double pixelMm, double level = 0.65,
+                                            double maxMm = 90);
 
 } // namespace tagmesh

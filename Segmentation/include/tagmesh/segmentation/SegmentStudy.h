@@ -44,6 +44,10 @@ struct SegmentationOptions {
                                            ///< (an RV view) is left out
   double minBloodRatio = 0.7;              ///< a slice whose "pool" is darker than this fraction of the
                                            ///< study's median LV blood shows no LV cavity
+  double thinWallRatio = 0.5;              ///< a slice whose wall at end-diastole is thinner than this
+                                           ///< fraction of the study's median is searched again, pulled
+                                           ///< towards that median (apical slices: the cavity's blurred
+                                           ///< edge taken for the epicardium)
 };
 
 struct SliceSegmentationReport {

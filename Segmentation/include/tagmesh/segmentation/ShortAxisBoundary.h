@@ -21,6 +21,9 @@ struct ShortAxisBoundaryOptions {
   double thicknessWeight = 2.0; ///< pull towards the median wall thickness (shape coupling)
   double edgeWidthPx = 1.0;    ///< endocardium: tissue within this of the threshold crossing is free
   double bandMm = 4.0;         ///< with a previous frame: search within this distance of it
+  /// Over 0: the first epicardial pass is pulled towards this wall thickness too (the study's
+  /// other slices), not only the second towards the first's.
+  double expectedWallMm = 0;
 };
 
 struct ShortAxisBoundary {

@@ -24,6 +24,9 @@ inline std::string errorOf(const std::function<void()>& f)
   return "";
 }
 
+/// ExampleData's phantom study (the demo's), with its truth.
+inline const std::filesystem::path kExampleStudy = std::filesystem::path(TAGMESH_SOURCE_DIR) / "ExampleData/study";
+
 /// A fresh (removed) path under the build's test folder.
 inline std::filesystem::path tempDir(const std::string& name)
 {
