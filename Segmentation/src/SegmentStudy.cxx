@@ -385,7 +385,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
             m.kind = "grid";
             m.i = tagLineIndex(fam[0], ref, p);
             m.j = tagLineIndex(fam[1], ref, p);
-            m.id = (s + 1) * 100000L + (m.i + 50) * 100L + (m.j + 50);
+            m.id = gridMarkerId(s, m.i, m.j);
             m.p = m.start = p;
             tracked.push_back(m);
           }

@@ -44,6 +44,12 @@ void trackGridMarkers(std::vector<TrackedMarker>& markers, const TagFamilyRespon
 void recoverGridMarkers(std::vector<TrackedMarker>& markers, const TagFamilyResponse& a, const TagFamilyResponse& b,
                         const Contour2D& endo, const Contour2D& epi, double spacing, double maxMove);
 
+/// The id of grid marker (i, j) of the slice with index `slice` (0-based) in its study.
+inline long gridMarkerId(std::size_t slice, int i, int j)
+{
+  return (static_cast<long>(slice) + 1) * 100000L + (i + 50) * 100L + (j + 50);
+}
+
 /// Advances the live contour markers of `kind` and `family` to the given crossings.
 void trackContourMarkers(std::vector<TrackedMarker>& markers, const std::vector<ContourTagPoint>& crossings,
                          const std::string& kind, int family, double maxMove);
