@@ -48,14 +48,15 @@ void trackGridMarkers(std::vector<TrackedMarker>& markers, const TagFamilyRespon
 
 namespace {
 
-// Where marker k should be now: its start moved as its live neighbours moved since theirs.
+// Where marker k should be now: its start moved as its live neighbours (k itself aside) moved
+// since theirs.
 Eigen::Vector2d predictFromNeighbours(const std::vector<TrackedMarker>& markers, const TrackedMarker& k, double spacing)
 {
   Eigen::Vector2d shift = Eigen::Vector2d::Zero();
   double weight = 0;
   int count = 0;
   for (const TrackedMarker& n : markers) {
-    if (!n.alive || n.kind != "grid")
+    if (!n.alive || n.kind != "grid" || &n == &k)
       continue;
     const double d = (n.start - k.start).norm();
     if (d > 2.5 * spacing)
@@ -69,6 +70,18 @@ Eigen::Vector2d predictFromNeighbours(const std::vector<TrackedMarker>& markers,
 }
 
 } // namespace
+
+void dropIncoherentMarkers(std::vector<TrackedMarker>& markers, double spacing, double maxDeviation)
+{
+  std::vector<std::size_t> off;
+  for (std::size_t m = 0; m < markers.size(); ++m) {
+    const TrackedMarker& k = markers[m];
+    if (k.alive && k.kind == "grid" && (predictFromNeighbours(markers, k, spacing) - k.p).norm() > maxDeviation)
+      off.push_back(m);
+  }
+  for (std::size_t m : off) // decided on the same neighbours for all
+    markers[m].alive = false;
+}
 
 void recoverGridMarkers(std::vector<TrackedMarker>& markers, const TagFamilyResponse& a, const TagFamilyResponse& b,
                         const Contour2D& endo, const Contour2D& epi, double spacing, double maxMove)

@@ -406,6 +406,8 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       } else {
         if (fam.size() >= 2) {
           trackGridMarkers(tracked, responses[0], responses[1], endo, epi, maxMove);
+          if (o.coherenceMove > 0)
+            dropIncoherentMarkers(tracked, minSpacing, o.coherenceMove * minSpacing);
           recoverGridMarkers(tracked, responses[0], responses[1], endo, epi, minSpacing, o.recoveryMove * minSpacing);
         }
         for (int family = 0; family < static_cast<int>(std::min<std::size_t>(2, fam.size())); ++family)

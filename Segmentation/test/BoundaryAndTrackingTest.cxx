@@ -137,6 +137,30 @@ TEST(MarkerTracking, ALostMarkerComesBackAtTheCrossingItsNeighboursCarryItTo)
   EXPECT_FALSE(markers[3].alive);
 }
 
+TEST(MarkerTracking, AMarkerThatSteppedOntoTheNextCrossingIsLostItsNeighboursAreNot)
+{
+  // A 6 x 6 lattice of spacing 8 px, stretched 15 % along u and moved by (3, -2) px (smooth
+  // motion: every marker coherent with its neighbours), except one that went 0.6 spacing
+  // farther (onto the next crossing's side). Only that one is lost.
+  const double spacing = 8;
+  std::vector<TrackedMarker> markers;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      TrackedMarker m;
+      m.kind = "grid";
+      m.i = i;
+      m.j = j;
+      m.start = Eigen::Vector2d(20 + spacing * i, 20 + spacing * j);
+      m.p = Eigen::Vector2d(20 + 1.15 * spacing * i + 3, 20 + spacing * j - 2);
+      markers.push_back(m);
+    }
+  const std::size_t jumped = 2 * 6 + 3;
+  markers[jumped].p += Eigen::Vector2d(0.6 * spacing, 0);
+  dropIncoherentMarkers(markers, spacing, 0.4 * spacing);
+  for (std::size_t m = 0; m < markers.size(); ++m)
+    EXPECT_EQ(markers[m].alive, m != jumped) << markers[m].i << "," << markers[m].j;
+}
+
 TEST(LVCentre, TheLineOfTheRoundestPoolsWinsAndGivesTheCentreWhereNoPoolLiesOnIt)
 {
   // Eight slices: on the basal four only the RV is a candidate (a crescent: score 0.2, 30 px

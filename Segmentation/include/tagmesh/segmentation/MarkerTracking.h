@@ -36,6 +36,13 @@ int tagLineIndex(const TagFamily& family, const Eigen::Vector2d& reference, cons
 void trackGridMarkers(std::vector<TrackedMarker>& markers, const TagFamilyResponse& a, const TagFamilyResponse& b,
                       const Contour2D& endo, const Contour2D& epi, double maxMove);
 
+/// Loses the live grid markers farther than `maxDeviation` from where their live neighbours'
+/// motion carries their start (see recoverGridMarkers; with fewer than two neighbours, its
+/// own position): a marker that stepped onto the next crossing while its neighbours did not.
+/// Call after trackGridMarkers, before recoverGridMarkers (which may bring it back where it
+/// belongs).
+void dropIncoherentMarkers(std::vector<TrackedMarker>& markers, double spacing, double maxDeviation);
+
 /// Brings lost grid markers back. Each is predicted at its start carried by the motion of its
 /// live neighbours within 2.5 `spacing` (Gaussian weights, sigma = spacing), or at its last
 /// position with fewer than two such neighbours, and is taken back where Newton converges

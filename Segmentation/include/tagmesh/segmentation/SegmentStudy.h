@@ -38,6 +38,8 @@ struct SegmentationOptions {
                                            ///< this narrower window (less bias from strain); 0 = off
   double recoveryMove = 0.3;               ///< a lost marker comes back within this fraction of the
                                            ///< tag spacing of where its neighbours carry it
+  double coherenceMove = 0.4;              ///< a marker farther than this fraction of the tag spacing
+                                           ///< from where its neighbours carry it is lost (0 = off)
   double minWallRatio = 0.75;              ///< a slice whose wall is darker than this fraction of the
                                            ///< study's median wall shows no myocardium (above the base)
   double maxLongAxisOffsetMm = 15;         ///< a long-axis plane farther than this from the LV axis
