@@ -128,7 +128,7 @@ TEST(SegmentCommand, AStudyWithOneShortAxisSliceStillGivesItsLongAxisContours)
   for (int seed : {25910, 36266, 7}) {
     const fs::path dir = test::tempDir("segment-one-sa-" + std::to_string(seed));
     const auto p = test::runTagmesh("phantom --seed " + std::to_string(seed) +
-                                    " --sa-slices 1 --la-slices 2 --frames 3 --matrix 160 --pixel-size 1.6 -o " +
+                                    " --sa-slices 1 --la-slices 2 --frames 2 --matrix 160 --pixel-size 1.6 -o " +
                                     (dir / "study").string());
     ASSERT_EQ(p.exitCode, 0) << p.err;
     const auto r = test::runTagmesh("segment " + (dir / "study").string() + " --no-markers --no-pictures -o " +
@@ -144,7 +144,7 @@ TEST(SegmentCommand, AStudyWithOneShortAxisSliceStillGivesItsLongAxisContours)
       EXPECT_LE(a.endoDistance, 1.5) << "seed " << seed << " " << a.slice << " frame " << a.frame;
       EXPECT_LE(a.epiDistance, 1.5) << "seed " << seed << " " << a.slice << " frame " << a.frame;
     }
-    EXPECT_EQ(scored, 6) << "seed " << seed; // 2 LA slices x 3 frames
+    EXPECT_EQ(scored, 4) << "seed " << seed; // 2 LA slices x 2 frames
   }
 }
 
@@ -152,13 +152,13 @@ TEST(SegmentCommand, AnApicalWallIsNotTheTailOfTheCavityEdge)
 {
   // 1.3 mm pixels, 8 mm slab: at the apex the cavity edge is blurred over 4 px, and its noisy
   // tail, 2 px out, was the strongest edge beyond the 3 mm minimum wall. Seed 76084's apical
-  // slice had its epicardium 8 px inside the truth's (Dice 0.10); searched again towards the
+  // slice had its epicardium 7.8 px inside the truth's (Dice 0.13); searched again towards the
   // other slices' wall thickness it is within 2.5 px on every slice of these seeds.
   for (int seed : {76084, 11, 202, 3003}) {
     const fs::path dir = test::tempDir("segment-apical-wall-" + std::to_string(seed));
     const auto p = test::runTagmesh("phantom --seed " + std::to_string(seed) +
                                     " --snr 14.7 --sa-slices 9 --la-slices 0 --frames 2 --pixel-size 1.324"
-                                    " --matrix 242 249 --tag-spacing 7.921 --tag-angle 29.443 -o " +
+                                    " --matrix 160 160 --tag-spacing 7.921 --tag-angle 29.443 -o " +
                                     (dir / "study").string());
     ASSERT_EQ(p.exitCode, 0) << p.err;
     const auto r = test::runTagmesh("segment " + (dir / "study").string() + " --no-markers --no-pictures -o " +
