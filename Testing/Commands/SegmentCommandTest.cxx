@@ -121,22 +121,34 @@ TEST(SegmentCommand, ALocaliserAndAnRVViewAreLeftOutAndReported)
   EXPECT_EQ(saWithContours, 7);
 }
 
+namespace {
+
+// `tagmesh phantom OPTIONS` into dir/study, segmented (contours only) into dir/out; the
+// agreement of its contours with the study's truth.
+std::vector<ContourAgreement> phantomContourAgreement(const fs::path& dir, const std::string& options)
+{
+  const auto p = test::runTagmesh("phantom " + options + " -o " + (dir / "study").string());
+  EXPECT_EQ(p.exitCode, 0) << p.err;
+  const auto r = test::runTagmesh("segment " + (dir / "study").string() + " --no-markers --no-pictures -o " +
+                                  (dir / "out").string());
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  if (p.exitCode != 0 || r.exitCode != 0)
+    return {};
+  return compareContours(readContours(dir / "out/contours.csv"), readContours(dir / "study/truth/contours.csv"));
+}
+
+} // namespace
+
 TEST(SegmentCommand, AStudyWithOneShortAxisSliceStillGivesItsLongAxisContours)
 {
   // One SA slice gives no line through cavity centres: the LV axis is its normal through the
   // cavity, oriented by anatomy. The long-axis slices were left out whole before.
   for (int seed : {25910, 36266, 7}) {
-    const fs::path dir = test::tempDir("segment-one-sa-" + std::to_string(seed));
-    const auto p = test::runTagmesh("phantom --seed " + std::to_string(seed) +
-                                    " --sa-slices 1 --la-slices 2 --frames 2 --matrix 160 --pixel-size 1.6 -o " +
-                                    (dir / "study").string());
-    ASSERT_EQ(p.exitCode, 0) << p.err;
-    const auto r = test::runTagmesh("segment " + (dir / "study").string() + " --no-markers --no-pictures -o " +
-                                    (dir / "out").string());
-    ASSERT_EQ(r.exitCode, 0) << r.err;
-    const auto truth = readContours(dir / "study/truth/contours.csv");
     int scored = 0;
-    for (const ContourAgreement& a : compareContours(readContours(dir / "out/contours.csv"), truth)) {
+    for (const ContourAgreement& a :
+         phantomContourAgreement(test::tempDir("segment-one-sa-" + std::to_string(seed)),
+                                 "--seed " + std::to_string(seed) +
+                                     " --sa-slices 1 --la-slices 2 --frames 2 --matrix 160 --pixel-size 1.6")) {
       if (a.slice.rfind("LA", 0) != 0 || !a.inReference)
         continue;
       ++scored;
@@ -155,18 +167,12 @@ TEST(SegmentCommand, AnApicalWallIsNotTheTailOfTheCavityEdge)
   // slice had its epicardium 7.8 px inside the truth's (Dice 0.13); searched again towards the
   // other slices' wall thickness it is within 2.5 px on every slice of these seeds.
   for (int seed : {76084, 11, 202, 3003}) {
-    const fs::path dir = test::tempDir("segment-apical-wall-" + std::to_string(seed));
-    const auto p = test::runTagmesh("phantom --seed " + std::to_string(seed) +
-                                    " --snr 14.7 --sa-slices 9 --la-slices 0 --frames 2 --pixel-size 1.324"
-                                    " --matrix 160 160 --tag-spacing 7.921 --tag-angle 29.443 -o " +
-                                    (dir / "study").string());
-    ASSERT_EQ(p.exitCode, 0) << p.err;
-    const auto r = test::runTagmesh("segment " + (dir / "study").string() + " --no-markers --no-pictures -o " +
-                                    (dir / "out").string());
-    ASSERT_EQ(r.exitCode, 0) << r.err;
     int scored = 0;
-    for (const ContourAgreement& a : compareContours(readContours(dir / "out/contours.csv"),
-                                                     readContours(dir / "study/truth/contours.csv"))) {
+    for (const ContourAgreement& a :
+         phantomContourAgreement(test::tempDir("segment-apical-wall-" + std::to_string(seed)),
+                                 "--seed " + std::to_string(seed) +
+                                     " --snr 14.7 --sa-slices 9 --la-slices 0 --frames 2 --pixel-size 1.324"
+                                     " --matrix 160 160 --tag-spacing 7.921 --tag-angle 29.443")) {
       if (a.slice.rfind("SA", 0) != 0 || !a.inReference || !a.inResult)
         continue;
       ++scored;
