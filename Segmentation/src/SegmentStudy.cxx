@@ -330,12 +330,15 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
         previous.reset();
         continue;
       }
-      // The rays start mid-cavity: with one SA slice (its centre may lie near the base), half
-      // way from it to the apical endocardium along the axis.
+      // The rays start mid-cavity: with one SA slice (its centre may lie near the base), 40 %
+      // of the way from it to the apical endocardium along the axis. From half way the rays'
+      // span (155 degrees either side of the apex) missed the last 8-15 mm of wall below the
+      // base; from the centre itself the apex was lost (5 px off); 40 % put the curves' ends
+      // within 4 mm of the true base on 7 phantom variants.
       Eigen::Vector2d origin = pc.head<2>();
       if (c.size() == 1)
         if (const auto apex = poolEndAlong(detagged[s][f], origin, dir.normalized(), pixelSize(g)))
-          origin = 0.5 * (origin + *apex);
+          origin += 0.4 * (*apex - origin);
       const ShortAxisBoundary b = longAxisBoundary(detagged[s][f], origin, dir.normalized(), pixelSize(g),
                                                    o.longAxis, previous ? &*previous : nullptr);
       if (b.endo.empty() || b.epi.empty()) {

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <map>
 
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -142,13 +143,16 @@ std::vector<ContourAgreement> phantomContourAgreement(const fs::path& dir, const
 TEST(SegmentCommand, AStudyWithOneShortAxisSliceStillGivesItsLongAxisContours)
 {
   // One SA slice gives no line through cavity centres: the LV axis is its normal through the
-  // cavity, oriented by anatomy. The long-axis slices were left out whole before.
+  // cavity, oriented by anatomy. The long-axis slices were left out whole before. Their curves
+  // reach the base: each end within 8 mm of an end of the true curve (rays from half way to
+  // the apex stopped 8-15 mm short along the axis; ExampleData's 9-slice study: median 2.1,
+  // 90th percentile 6.6 mm).
   for (int seed : {25910, 36266, 7}) {
+    const fs::path dir = test::tempDir("segment-one-sa-" + std::to_string(seed));
     int scored = 0;
     for (const ContourAgreement& a :
-         phantomContourAgreement(test::tempDir("segment-one-sa-" + std::to_string(seed)),
-                                 "--seed " + std::to_string(seed) +
-                                     " --sa-slices 1 --la-slices 2 --frames 2 --matrix 160 --pixel-size 1.6")) {
+         phantomContourAgreement(dir, "--seed " + std::to_string(seed) +
+                                          " --sa-slices 1 --la-slices 2 --frames 2 --matrix 160 --pixel-size 1.6")) {
       if (a.slice.rfind("LA", 0) != 0 || !a.inReference)
         continue;
       ++scored;
@@ -157,6 +161,18 @@ TEST(SegmentCommand, AStudyWithOneShortAxisSliceStillGivesItsLongAxisContours)
       EXPECT_LE(a.epiDistance, 1.5) << "seed " << seed << " " << a.slice << " frame " << a.frame;
     }
     EXPECT_EQ(scored, 4) << "seed " << seed; // 2 LA slices x 2 frames
+    std::map<std::string, std::vector<Eigen::Vector3d>> ours, truth;
+    for (const ContourPoint& p : readContours(dir / "out/contours.csv"))
+      ours[p.slice + " " + p.label + " frame " + std::to_string(p.frame)].push_back(p.x);
+    for (const ContourPoint& p : readContours(dir / "study/truth/contours.csv"))
+      truth[p.slice + " " + p.label + " frame " + std::to_string(p.frame)].push_back(p.x);
+    for (const auto& [key, curve] : ours) {
+      if (key.rfind("LA", 0) != 0 || !truth.count(key))
+        continue;
+      const auto& t = truth[key];
+      for (const Eigen::Vector3d& end : {curve.front(), curve.back()})
+        EXPECT_LE(std::min((end - t.front()).norm(), (end - t.back()).norm()), 8.0) << "seed " << seed << " " << key;
+    }
   }
 }
 
