@@ -225,17 +225,17 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
                                                                   : (previous ? previous->centre : *centres[i]);
     bounds[i][f] = shortAxisBoundary(detagged[sa[i]][f], c, pixelSize(study.slices[sa[i]].image.geometry), bo, previous);
   };
-  std::vector<double> walls;
+  std::vector<double> wall(sa.size()), walls; // each slice's at end-diastole; those found
   for (std::size_t i = 0; i < sa.size(); ++i)
     if (centres[i]) {
       out.slices[sa[i]].centre = *centres[i];
       segmentFrame(i, ed, initial[i] ? &*initial[i] : nullptr, o.boundary);
-      walls.push_back(wallThicknessMm(bounds[i][ed], pixelSize(study.slices[sa[i]].image.geometry)));
+      wall[i] = wallThicknessMm(bounds[i][ed], pixelSize(study.slices[sa[i]].image.geometry));
+      walls.push_back(wall[i]);
     }
   const double typicalWall = median(walls);
   for (std::size_t i = 0; i < sa.size() && walls.size() >= 3; ++i)
-    if (centres[i] && !initial[i] &&
-        wallThicknessMm(bounds[i][ed], pixelSize(study.slices[sa[i]].image.geometry)) < o.thinWallRatio * typicalWall) {
+    if (centres[i] && !initial[i] && wall[i] < o.thinWallRatio * typicalWall) {
       ShortAxisBoundaryOptions bo = o.boundary;
       bo.expectedWallMm = typicalWall;
       segmentFrame(i, ed, nullptr, bo);

@@ -31,6 +31,17 @@ FloatImage longAxisView(double baseV, float apexWall)
   return img;
 }
 
+// n SA slice planes of 100 x 100 pixels, 10 mm apart along z.
+std::vector<SliceGeometry> sliceStack(int n)
+{
+  std::vector<SliceGeometry> g(n);
+  for (int s = 0; s < n; ++s) {
+    g[s].origin = {0, 0, 10.0 * s};
+    g[s].columns = g[s].rows = 100;
+  }
+  return g;
+}
+
 LongAxisBoundaryOptions options()
 {
   LongAxisBoundaryOptions o;
@@ -62,11 +73,7 @@ TEST(LVCentre, ADecoyCannotTiltTheAxisAndASliceWithoutAPoolGetsItsCrossing)
 {
   // Six SA slices 10 mm apart along z; slice 2 has no candidate, slice 3 a decoy 50 px off
   // the line as its best one and the true centre as its second.
-  std::vector<SliceGeometry> g(6);
-  for (int s = 0; s < 6; ++s) {
-    g[s].origin = {0, 0, 10.0 * s};
-    g[s].columns = g[s].rows = 100;
-  }
+  const std::vector<SliceGeometry> g = sliceStack(6);
   std::vector<std::vector<BloodPoolCandidate>> c(6);
   for (int s : {0, 1, 4, 5})
     c[s] = {BloodPoolCandidate{{50.0 + 0.2 * s, 50}, 0, 1, 1, 1}};
@@ -167,11 +174,7 @@ TEST(LVCentre, TheLineOfTheRoundestPoolsWinsAndGivesTheCentreWhereNoPoolLiesOnIt
   // off the LV), as when the LV pool merges with its surroundings; on the apical four only
   // the LV (score 0.8). Both lines hold four slices' candidates; the LV's score more. The
   // basal slices then take the LV axis's crossing, not the RV.
-  std::vector<SliceGeometry> g(8);
-  for (int s = 0; s < 8; ++s) {
-    g[s].origin = {0, 0, 10.0 * s};
-    g[s].columns = g[s].rows = 100;
-  }
+  const std::vector<SliceGeometry> g = sliceStack(8);
   std::vector<std::vector<BloodPoolCandidate>> c(8);
   for (int s = 0; s < 8; ++s)
     c[s] = {s < 4 ? BloodPoolCandidate{{80, 50}, 0, 0.4, 0.6, 0.2} : BloodPoolCandidate{{50, 50}, 0, 0.9, 0.95, 0.8}};
