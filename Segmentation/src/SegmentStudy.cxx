@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace tagmesh {
 namespace {
@@ -65,32 +66,26 @@ std::vector<int> frameOrder(int ed, int n)
   return order;
 }
 
-// A user's initial contours of one short-axis slice as the "previous frame" of its first
-// segmented frame; nullopt when there are none for the slice.
-std::optional<ShortAxisBoundary> initialBoundary(const std::vector<ContourPoint>& given, const StudyImage& slice,
-                                                 int ed, int frames)
+// A user's contours of one short-axis slice, per frame drawn (pixels of the slice): each is
+// kept as drawn at its frame, and the frames between are propagated from them.
+std::map<int, ShortAxisBoundary> givenBoundaries(const std::vector<ContourPoint>& given, const StudyImage& slice)
 {
-  int best = -1;
-  for (const ContourPoint& p : given)
-    if (p.slice == slice.name) {
-      const int d = std::min((p.frame - ed + frames) % frames, (ed - p.frame + frames) % frames);
-      const int bd = best < 0 ? frames : std::min((best - ed + frames) % frames, (ed - best + frames) % frames);
-      if (d < bd)
-        best = p.frame;
-    }
-  if (best < 0)
-    return std::nullopt;
   const SliceGeometry& g = slice.image.geometry;
   const double halfThickness = 0.5 * std::max(g.thickness, g.columnSpacing); // mm
-  ShortAxisBoundary b;
+  const int frames = static_cast<int>(slice.image.frames.size());
+  std::map<int, ShortAxisBoundary> out;
   for (const ContourPoint& p : given) {
-    if (p.slice != slice.name || p.frame != best)
+    if (p.slice != slice.name)
       continue;
+    if (p.frame < 0 || p.frame >= frames)
+      throw Error("initial contours: " + slice.name + " has no frame " + std::to_string(p.frame) + " (it has " +
+                  std::to_string(frames) + ")");
     const Eigen::Vector3d q = g.toPixel(p.x);
     if (!std::isfinite(q.x()) || std::abs(q.z()) > halfThickness + 1e-6 || q.x() < 0 ||
         q.y() < 0 || q.x() > g.columns - 1 || q.y() > g.rows - 1)
       throw Error("initial contours: point " + std::to_string(p.index) + " of " + slice.name + " " + p.label +
                   " lies outside the slice (off the image or its plane)");
+    ShortAxisBoundary& b = out[p.frame];
     if (p.label == "endo")
       b.endo.points.push_back(q.head<2>());
     else if (p.label == "epi")
@@ -98,11 +93,27 @@ std::optional<ShortAxisBoundary> initialBoundary(const std::vector<ContourPoint>
     else
       throw Error("initial contours: label '" + p.label + "' of " + slice.name + " is neither endo nor epi");
   }
-  if (b.endo.points.size() < 3 || b.epi.points.size() < 3)
-    throw Error("initial contours: " + slice.name + " frame " + std::to_string(best) +
-                " needs an endo and an epi contour of at least 3 points each");
-  b.centre = contourCentroid(b.endo);
-  return b;
+  for (auto& [frame, b] : out) {
+    if (b.endo.points.size() < 3 || b.epi.points.size() < 3)
+      throw Error("initial contours: " + slice.name + " frame " + std::to_string(frame) +
+                  " needs an endo and an epi contour of at least 3 points each");
+    b.centre = contourCentroid(b.endo);
+  }
+  return out;
+}
+
+// The drawn frame nearest end-diastole (cyclically); -1 when none is drawn.
+int nearestFrame(const std::map<int, ShortAxisBoundary>& given, int ed, int frames)
+{
+  int best = -1, bestDistance = frames;
+  for (const auto& entry : given) {
+    const int d = std::min((entry.first - ed + frames) % frames, (ed - entry.first + frames) % frames);
+    if (d < bestDistance) {
+      best = entry.first;
+      bestDistance = d;
+    }
+  }
+  return best;
 }
 
 // Blood-pool candidates of a slice at end-diastole, then, when tagged, those of two frames
@@ -190,7 +201,8 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
   std::vector<std::vector<BloodPoolCandidate>> candidates;
   std::vector<SliceGeometry> geometry;
   std::vector<std::string> names;
-  std::vector<std::optional<ShortAxisBoundary>> initial;
+  std::vector<std::map<int, ShortAxisBoundary>> given; // per SA slice: the user's contours by frame
+  std::vector<int> start;                               // per SA slice: its first segmented frame
   for (const ContourPoint& p : o.initialContours) {
     const auto it = std::find_if(study.slices.begin(), study.slices.end(),
                                  [&](const StudyImage& sl) { return sl.name == p.slice; });
@@ -203,9 +215,11 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       const SliceGeometry& g = study.slices[s].image.geometry;
       geometry.push_back(g);
       names.push_back(study.slices[s].name);
-      initial.push_back(initialBoundary(o.initialContours, study.slices[s], study.endDiastolicFrame, frames));
-      if (initial.back())
-        candidates.push_back({BloodPoolCandidate{initial.back()->centre, 0, 1, 1, 1}});
+      given.push_back(givenBoundaries(o.initialContours, study.slices[s]));
+      const int first = nearestFrame(given.back(), study.endDiastolicFrame, frames);
+      start.push_back(first < 0 ? study.endDiastolicFrame : first);
+      if (first >= 0)
+        candidates.push_back({BloodPoolCandidate{given.back().at(first).centre, 0, 1, 1, 1}});
       else if (o.seed) {
         const Eigen::Vector3d p = g.toPixel(*o.seed);
         if (!detagged[s][0].inside(p.x(), p.y()))
@@ -216,26 +230,35 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     }
   const std::vector<std::optional<Eigen::Vector2d>> centres = chooseLVCentres(candidates, geometry, names);
 
-  // Contours through the cycle, each frame seeded by the previous one: end-diastole on every
-  // slice first, so that a wall far thinner than the others' can be searched again.
+  // Contours through the cycle, each frame seeded by the previous one: end-diastole (or the
+  // drawn frame nearest it) on every slice first, so that a wall far thinner than the others'
+  // can be searched again. A drawn frame keeps the user's contours; the search around them
+  // gives its intensity levels.
   std::vector<std::vector<ShortAxisBoundary>> bounds(sa.size(), std::vector<ShortAxisBoundary>(frames));
   const int ed = study.endDiastolicFrame;
   auto segmentFrame = [&](std::size_t i, int f, const ShortAxisBoundary* previous, const ShortAxisBoundaryOptions& bo) {
+    const auto drawn = given[i].find(f);
+    if (drawn != given[i].end())
+      previous = &drawn->second;
     const Eigen::Vector2d c = previous && !previous->endo.empty() ? contourCentroid(previous->endo)
                                                                   : (previous ? previous->centre : *centres[i]);
     bounds[i][f] = shortAxisBoundary(detagged[sa[i]][f], c, pixelSize(study.slices[sa[i]].image.geometry), bo, previous);
+    if (drawn != given[i].end()) {
+      bounds[i][f].endo = drawn->second.endo;
+      bounds[i][f].epi = drawn->second.epi;
+    }
   };
   std::vector<double> wall(sa.size()), walls; // each slice's at end-diastole; those found
   for (std::size_t i = 0; i < sa.size(); ++i)
     if (centres[i]) {
       out.slices[sa[i]].centre = *centres[i];
-      segmentFrame(i, ed, initial[i] ? &*initial[i] : nullptr, o.boundary);
-      wall[i] = wallThicknessMm(bounds[i][ed], pixelSize(study.slices[sa[i]].image.geometry));
+      segmentFrame(i, start[i], nullptr, o.boundary);
+      wall[i] = wallThicknessMm(bounds[i][start[i]], pixelSize(study.slices[sa[i]].image.geometry));
       walls.push_back(wall[i]);
     }
   const double typicalWall = median(walls);
   for (std::size_t i = 0; i < sa.size() && walls.size() >= 3; ++i)
-    if (centres[i] && !initial[i] && wall[i] < o.thinWallRatio * typicalWall) {
+    if (centres[i] && given[i].empty() && wall[i] < o.thinWallRatio * typicalWall) {
       ShortAxisBoundaryOptions bo = o.boundary;
       bo.expectedWallMm = typicalWall;
       segmentFrame(i, ed, nullptr, bo);
@@ -244,15 +267,22 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     if (!centres[i])
       continue; // its frames are left out below, with the reason
     step(study.slices[sa[i]].name + " contours");
-    for (int f : frameOrder(ed, frames))
-      if (f != ed) {
+    for (int f : frameOrder(start[i], frames))
+      if (f != start[i]) {
         segmentFrame(i, f, &bounds[i][(f + frames - 1) % frames], o.boundary);
         step(study.slices[sa[i]].name + " contours");
       }
   }
   // A slice above the base shows a darker ring (no myocardium), one beyond the apex or on
-  // another structure a darker "pool" than the LV blood of the other slices: compare.
+  // another structure a darker "pool" than the LV blood of the other slices: compare. A pool
+  // bright at end-diastole that darkens later is a small cavity closing at end-systole (kept:
+  // an apical slice of a small heart scored 0.95-0.97 Dice in those frames).
   std::vector<std::vector<bool>> keep(sa.size(), std::vector<bool>(frames, true));
+  std::vector<double> bloodAtEd;
+  for (std::size_t i = 0; i < sa.size(); ++i)
+    if (centres[i])
+      bloodAtEd.push_back(bounds[i][ed].bloodLevel);
+  const double typicalBloodAtEd = median(bloodAtEd);
   for (int f = 0; f < frames; ++f) {
     std::vector<double> levels, blood;
     for (std::size_t i = 0; i < sa.size(); ++i)
@@ -266,9 +296,12 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       const char* reason = nullptr;
       if (!centres[i])
         reason = "no blood pool found to seed the LV (pass --seed to give the LV centre)";
+      else if (given[i].count(f))
+        reason = nullptr; // drawn by the user: the LV is there
       else if (levels.size() >= 3 && level < o.minWallRatio * typical)
         reason = "no myocardium (above the base)";
-      else if (blood.size() >= 3 && bounds[i][f].bloodLevel < o.minBloodRatio * typicalBlood)
+      else if (blood.size() >= 3 && bounds[i][f].bloodLevel < o.minBloodRatio * typicalBlood &&
+               bounds[i][ed].bloodLevel < o.minBloodRatio * typicalBloodAtEd)
         reason = "no LV blood pool (beyond the apex, or another structure)";
       else if (bounds[i][f].epi.empty())
         reason = "no wall found";

@@ -140,6 +140,53 @@ std::vector<ContourAgreement> phantomContourAgreement(const fs::path& dir, const
 
 } // namespace
 
+TEST(SegmentCommand, ExpertContoursAreKeptAtTheirFrameAndCarriedToEndSystole)
+{
+  // Semi-automatic use: an expert's end-diastolic contours (the truth's) of every SA slice of
+  // hard phantoms (misregistration, coil bias, papillary muscles, fat, a small heart) come back
+  // as drawn at end-diastole, and the propagated end-systolic contours score Dice >= 0.90.
+  // Automatic, the same studies' end-diastolic slices scored 0.83-0.96.
+  for (int seed : {3, 8, 9}) {
+    const std::string tag = "seed " + std::to_string(seed);
+    const fs::path dir = test::tempDir("segment-expert-" + std::to_string(seed));
+    const auto p = test::runTagmesh("phantom --realism high --seed " + std::to_string(seed) +
+                                    " --sa-slices 4 --la-slices 0 --frames 10 --matrix 160 --pixel-size 1.6 -o " +
+                                    (dir / "study").string());
+    ASSERT_EQ(p.exitCode, 0) << p.err;
+    const auto truth = readContours(dir / "study/truth/contours.csv");
+    std::vector<ContourPoint> drawn;
+    for (const ContourPoint& c : truth)
+      if (c.frame == 0)
+        drawn.push_back(c);
+    writeContours(drawn, dir / "drawn.csv");
+    const auto r = test::runTagmesh("segment " + (dir / "study").string() + " --no-markers --no-pictures --init-contours " +
+                                    (dir / "drawn.csv").string() + " -o " + (dir / "out").string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto ours = readContours(dir / "out/contours.csv");
+    std::map<std::string, Eigen::Vector3d> given;
+    for (const ContourPoint& c : drawn)
+      given[c.slice + " " + c.label + " " + std::to_string(c.index)] = c.x;
+    std::size_t kept = 0;
+    for (const ContourPoint& c : ours)
+      if (c.frame == 0) {
+        const auto it = given.find(c.slice + " " + c.label + " " + std::to_string(c.index));
+        ASSERT_NE(it, given.end()) << tag << " " << c.slice << " " << c.label << " " << c.index;
+        EXPECT_LE((c.x - it->second).norm(), 2e-4) << tag << " " << c.slice; // 4 decimals in the tables
+        ++kept;
+      }
+    EXPECT_EQ(kept, drawn.size()) << tag;
+    const int es = nlohmann::json::parse(std::ifstream(dir / "out/segmentation.json"))["end_systolic_frame"];
+    int scored = 0;
+    for (const ContourAgreement& a : compareContours(ours, truth))
+      if (a.frame == es && a.inReference) {
+        ++scored;
+        ASSERT_TRUE(a.inResult) << tag << " " << a.slice;
+        EXPECT_GE(a.dice, 0.90) << tag << " " << a.slice;
+      }
+    EXPECT_GE(scored, 3) << tag;
+  }
+}
+
 TEST(SegmentCommand, AStudyWithOneShortAxisSliceStillGivesItsLongAxisContours)
 {
   // One SA slice gives no line through cavity centres: the LV axis is its normal through the

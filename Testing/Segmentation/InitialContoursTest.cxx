@@ -1,6 +1,6 @@
-// Segmentation started from a user's initial contours: the contours steer the start (centre
-// and search band) and the result is still scored against the phantom's truth; contours that
-// do not fit the study are refused with the slice named.
+// Segmentation started from a user's contours: they are kept at the frame they are drawn on,
+// steer the start (centre and search band), and the frames after them are scored against the
+// phantom's truth; contours that do not fit the study are refused with the slice named.
 #include "tagmesh/segmentation/Contour2D.h"
 #include "tagmesh/segmentation/Error.h"
 #include "tagmesh/segmentation/SegmentStudy.h"
@@ -53,7 +53,7 @@ std::vector<ContourPoint> roughContours(const std::vector<ContourPoint>& truth, 
 
 } // namespace
 
-TEST(InitialContours, RoughStartContoursAreRefinedToTheTruth)
+TEST(InitialContours, RoughContoursAreKeptAtTheirFrameAndTheNextFramesFindTheTruth)
 {
   const Study study = singleSlice(loadStudy(test::kExampleStudy));
   const auto truth = readContours(test::kExampleStudy / "truth/contours.csv");
@@ -70,16 +70,25 @@ TEST(InitialContours, RoughStartContoursAreRefinedToTheTruth)
       given.points.push_back(g.toPixel(p.x).head<2>());
   EXPECT_NEAR((seg.slices[0].centre - contourCentroid(given)).norm(), 0.0, 1e-9);
 
+  // Frame 0 is the user's, point for point; frames 1-3 follow the image to the truth.
+  std::size_t kept = 0;
+  for (const ContourPoint& p : seg.contours)
+    if (p.frame == 0) {
+      ASSERT_LT(kept, o.initialContours.size());
+      EXPECT_LE((p.x - o.initialContours[kept].x).norm(), 1e-4); // projected on the plane (4-decimal truth)
+      ++kept;
+    }
+  EXPECT_EQ(kept, o.initialContours.size());
   int scored = 0;
   for (const ContourAgreement& a : compareContours(seg.contours, truth)) {
-    if (a.slice != "SA04" || a.frame > 3)
+    if (a.slice != "SA04" || a.frame == 0 || a.frame > 3)
       continue;
     ++scored;
     ASSERT_TRUE(a.inResult) << "frame " << a.frame;
     EXPECT_GE(a.dice, 0.93) << "frame " << a.frame;
     EXPECT_LE(0.5 * (a.endoDistance + a.epiDistance), 1.0) << "frame " << a.frame;
   }
-  EXPECT_EQ(scored, 4);
+  EXPECT_EQ(scored, 3);
 }
 
 TEST(InitialContours, ContoursThatDoNotFitTheStudyAreRefused)
