@@ -2,6 +2,7 @@
 // written.
 #include "Commands.h"
 #include "FitPipeline.h"
+#include "SliceConfidenceJson.h"
 #include "ProgressBar.h"
 
 #include "tagmesh/segmentation/CsvTable.h"
@@ -27,6 +28,9 @@ void printFitSummary(const nlohmann::json& s, const std::string& out)
             << formatNumber(s["contour_distance_mm"]["mean"].get<double>(), 3) << " mm, max "
             << formatNumber(s["contour_distance_mm"]["max"].get<double>(), 2) << " mm (TPS baseline "
             << formatNumber(s["tps"]["contour_distance_mm"]["mean"].get<double>(), 3) << " mm)\n";
+  if (s.contains("unsure_slices") && !s["unsure_slices"].empty())
+    std::cout << "  unsure slices" << (s["unsure_slices"][0].value("used", true) ? " (fitted anyway): " : " left out: ")
+              << unsureSlicesText(s["unsure_slices"]) << "\n";
   if (!s["landmarks_left_out"].empty())
     std::cout << "  " << s["landmarks_left_out"].size()
               << " landmarks left out: each contradicts a nearer one (listed in summary.json)\n";
@@ -120,6 +124,8 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
       ->check(CLI::Range(0.01, 5.0))
       ->capture_default_str();
   cmd->add_flag("--no-fem", a->noFem, "Do not build the tetrahedral FEM mesh");
+  cmd->add_flag("--use-unsure-slices", a->request.useUnsureSlices,
+                "Fit the slices the segmentation is unsure of too (default: left out, named in the summary)");
   cmd->add_flag("--json", a->json, "Print the summary as JSON");
   cmd->callback([a, &global]() {
     refuseOutputOverInputs(a->out, {a->study, a->contours, a->mapping, a->model, a->truth});

@@ -1,4 +1,5 @@
 #include "FitPipeline.h"
+#include "SliceConfidenceJson.h"
 #include "HtmlReport.h"
 #include "MeshViews.h"
 
@@ -27,6 +28,7 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <set>
 
 namespace tagmesh::app {
 namespace {
@@ -51,6 +53,25 @@ Eigen::MatrixX3d longAxisBaseEnds(const LandmarkSet& lm)
   for (std::size_t i = 0; i < ends.size(); ++i)
     E.row(static_cast<Eigen::Index>(i)) = ends[i].transpose();
   return E;
+}
+
+/// Takes the unsure slices' contours and markers out of the fit (marking each "used": false);
+/// refuses when no contour is left.
+void leaveOutUnsureSlices(nlohmann::json& unsure, std::vector<ContourPoint>& contours, std::vector<MarkerPoint>& markers)
+{
+  std::set<std::string> names;
+  for (auto& u : unsure) {
+    names.insert(u["name"].get<std::string>());
+    u["used"] = false;
+  }
+  if (names.empty())
+    return;
+  auto named = [&](const auto& p) { return names.count(p.slice) > 0; };
+  contours.erase(std::remove_if(contours.begin(), contours.end(), named), contours.end());
+  markers.erase(std::remove_if(markers.begin(), markers.end(), named), markers.end());
+  if (contours.empty())
+    throw Error("fit: the segmentation is unsure of every slice with contours (" + unsureSlicesText(unsure) +
+                "); check segment's pictures, or pass --use-unsure-slices to fit them anyway");
 }
 
 /// The slices' contours with their planes, for contour attraction and its measure.
@@ -197,10 +218,14 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
     markers = seg.markers;
     edFrame = seg.endDiastolicFrame;
     // Pictures of what was found, at end-diastole and end-systole.
-    for (const StudyImage& sl : study.slices)
+    for (std::size_t s = 0; s < study.slices.size(); ++s)
       for (int f : {seg.endDiastolicFrame, seg.endSystolicFrame}) {
+        const StudyImage& sl = study.slices[s];
+        const std::optional<SliceConfidence>& confidence = seg.slices[s].confidence;
         OverlayOptions ov;
         ov.title = sl.name + " frame " + std::to_string(f) + (f == seg.endDiastolicFrame ? " (ED)" : " (ES)");
+        if (confidence && confidence->value() < kLowConfidence)
+          ov.title += " - unsure";
         const std::string name = "slices/" + sl.name + "_f" + (f < 10 ? "0" : "") + std::to_string(f) + ".png";
         writeSliceOverlay(sl.image, f, sl.name, seg.contours, seg.markers, stage.path(name), ov);
         slicePictures.push_back({ov.title, stage.path(name)});
@@ -212,6 +237,9 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
     summary["end_diastolic_frame"] = seg.endDiastolicFrame;
     summary["end_systolic_frame"] = seg.endSystolicFrame;
     summary["markers"] = seg.markers.size();
+    summary["unsure_slices"] = unsureSlicesJson(seg);
+    if (!r.useUnsureSlices)
+      leaveOutUnsureSlices(summary["unsure_slices"], contours, markers);
     seconds["segmentation"] = since(t);
   } else {
     contours = readExternalContours(r.contours, r.columns);

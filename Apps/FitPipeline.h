@@ -30,6 +30,9 @@ struct FitRequest {
   std::optional<int> frame;       ///< default: the study's end-diastolic frame (contours: 0)
   bool remeshModel = true;        ///< isotropic remeshing of a model whose mean radius ratio < 0.9
   SegmentationOptions segmentation;
+  /// Fit the slices the segmentation is unsure of too (default: they are left out of the
+  /// fit and named in the summary and report; the study's tables keep them).
+  bool useUnsureSlices = false;
   /// No apex landmark by default: it repeats the tip of the LA curves' samples with the tip's
   /// segmentation error, and pulls the fit beyond the apex (docs/fit.md).
   LandmarkOptions landmarks = [] {

@@ -1,4 +1,5 @@
 #include "HtmlReport.h"
+#include "SliceConfidenceJson.h"
 
 #include "tagmesh/segmentation/CsvTable.h"
 #include "tagmesh/segmentation/Error.h"
@@ -80,6 +81,9 @@ void writeHtmlReport(const ReportContent& c, const std::filesystem::path& html)
   if (s.contains("contours"))
     h << row("contours", escape(s["contours"].get<std::string>()));
   h << row("frame", std::to_string(s.value("frame", 0)));
+  if (s.contains("unsure_slices") && !s["unsure_slices"].empty())
+    h << row("unsure slices (confidence, weakest term): check their pictures",
+             escape(unsureSlicesText(s["unsure_slices"])));
   h << row("generic model", escape(s["model"]["file"].get<std::string>()) + " (" +
                                 std::to_string(s["model"]["vertices"].get<long>()) + " vertices" +
                                 (s["model"]["remeshed"].get<bool>() ? ", remeshed" : "") + ")");

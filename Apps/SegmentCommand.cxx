@@ -2,6 +2,7 @@
 #include "Commands.h"
 #include "ProgressBar.h"
 
+#include "SliceConfidenceJson.h"
 #include "tagmesh/segmentation/CsvTable.h"
 #include "tagmesh/segmentation/Error.h"
 #include "tagmesh/segmentation/OutputStage.h"
@@ -37,7 +38,7 @@ void addSegmentCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("--seed", args->seed, "A point in the LV cavity, patient mm (x y z); default: found automatically")
       ->expected(3);
   cmd->add_option("--init-contours", args->initContours,
-                  "contours.csv with endo/epi contours of some SA slices (e.g. drawn at end-diastole) to start from");
+                  "contours.csv with endo/epi contours of some SA slices and frames (e.g. drawn at end-diastole): kept there, propagated to the other frames");
   cmd->add_flag("--no-markers", args->noMarkers, "Contours only");
   cmd->add_flag("--no-pictures", args->noPictures, "Do not draw the ED/ES slice pictures");
   cmd->add_flag("--json", args->json, "Print the summary as JSON");
@@ -78,6 +79,8 @@ void addSegmentCommand(CLI::App& app, const GlobalOptions& global)
                         {"frames_with_contours", r.framesWithContours},
                         {"frames_left_out", r.leftOut},
                         {"markers_ed", r.markersAtEndDiastole}});
+      if (r.confidence)
+        slices.back()["confidence"] = confidenceJson(*r.confidence);
       if (args->noPictures)
         continue;
       const StudyImage& sl = study.slices[s];
@@ -85,11 +88,14 @@ void addSegmentCommand(CLI::App& app, const GlobalOptions& global)
         bar.update("pictures", 0.95 + 0.05 * s / seg.slices.size());
         OverlayOptions ov;
         ov.title = sl.name + " frame " + std::to_string(f) + (f == seg.endSystolicFrame ? " (ES)" : " (ED)");
+        if (r.confidence && r.confidence->value() < kLowConfidence)
+          ov.title += " - unsure";
         const std::string name = "slices/" + sl.name + "_f" + (f < 10 ? "0" : "") + std::to_string(f) + ".png";
         writeSliceOverlay(sl.image, f, sl.name, seg.contours, seg.markers, stage.path(name), ov);
       }
     }
     summary["slices"] = slices;
+    summary["unsure_slices"] = unsureSlicesJson(seg);
     nlohmann::json leftOut = nlohmann::json::array();
     for (const auto& [name, reason] : study.leftOut)
       leftOut.push_back({{"name", name}, {"reason", reason}});
@@ -107,6 +113,8 @@ void addSegmentCommand(CLI::App& app, const GlobalOptions& global)
     std::cout << "segmented " << study.slices.size() << " slices x " << study.frameCount() << " frames: "
               << seg.contours.size() << " contour points, " << seg.markers.size() << " marker rows -> "
               << args->out << " (" << formatNumber(summary["seconds"].get<double>(), 1) << " s)\n";
+    if (const std::string unsure = unsureSlicesText(summary["unsure_slices"]); !unsure.empty())
+      std::cout << "  unsure slices (check their pictures): " << unsure << "\n";
   });
 }
 

@@ -316,6 +316,12 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       ++out.slices[sa[i]].framesWithContours;
     }
   }
+  std::vector<SliceContoursOverCycle> overCycle;
+  for (std::size_t i = 0; i < sa.size(); ++i)
+    overCycle.push_back({study.slices[sa[i]].image.geometry, bounds[i], keep[i]});
+  const std::vector<SliceConfidence> confidence = shortAxisConfidence(overCycle, ed);
+  for (std::size_t i = 0; i < sa.size(); ++i)
+    out.slices[sa[i]].confidence = confidence[i];
   // Long-axis slices: rays from the LV axis of the same frame's short-axis contours. Their
   // boundaries join the short-axis ones (after them) for the marker step.
   std::vector<std::size_t> analysed = sa;

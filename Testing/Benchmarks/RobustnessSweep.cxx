@@ -1,8 +1,8 @@
 // The robustness sweep: `tagmesh phantom`, `segment` and `fit` (on the segmentation's
 // contours) as a user runs them, on seeded phantom variants (SweepVariant.h). Every run must
 // succeed or be refused with exit 2 and one line; an exit 1, a signal or a hang is a fault.
-// Prints a row per variant and a table per option group, writes sweep.csv, and exits 1 when
-// any run faulted. Not a test (hundreds of studies); the ctest subset runs `--quick --only K`.
+// Prints a row per variant and tables per option group (the runs; the SA slices' Dice against
+// their confidence), writes sweep.csv and slices.csv, and exits 1 when any run faulted. Not a test (hundreds of studies); the ctest subset runs `--quick --only K`.
 //
 //   TagMeshRobustnessSweep [--tagmesh EXE] [--work DIR] [--runs N] [--from K] [--only K]
 //                          [--quick] [--jobs J] [--timeout S] [--sweep-seed S] [--keep]
@@ -43,10 +43,16 @@ struct StageResult {
   double seconds = 0;
 };
 
+struct SliceRow {
+  std::string slice, weakest;
+  double dice = NAN, confidence = NAN;
+};
+
 struct VariantResult {
   Variant variant;
   StageResult phantom, segment, fit;
   SegmentationScores scores;
+  std::vector<SliceRow> slices; ///< SA slices the truth has: Dice and the segmentation's confidence
   double fitMeanMm = NAN, fitQualityMin = NAN;
 };
 
@@ -82,6 +88,28 @@ void scoreFit(const fs::path& summary, VariantResult& v)
     v.fitQualityMin = j["quality"].value("min", NAN);
 }
 
+// Each scored SA slice with the confidence segmentation.json gives it (0 when it has none).
+std::vector<SliceRow> sliceRows(const fs::path& segmentationJson, const SegmentationScores& scores)
+{
+  std::map<std::string, std::pair<double, std::string>> confidence;
+  std::ifstream in(segmentationJson);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (!j.is_discarded())
+    for (const auto& sl : j.value("slices", nlohmann::json::array()))
+      if (sl.contains("confidence"))
+        confidence[sl["name"]] = {sl["confidence"]["value"].get<double>(), ""};
+  if (!j.is_discarded())
+    for (const auto& u : j.value("unsure_slices", nlohmann::json::array()))
+      confidence[u["name"]].second = u["weakest"];
+  std::vector<SliceRow> rows;
+  for (const auto& [slice, dice] : scores.sliceDice) {
+    const auto it = confidence.find(slice);
+    rows.push_back({slice, it == confidence.end() ? "" : it->second.second, dice,
+                    it == confidence.end() ? 0.0 : it->second.first});
+  }
+  return rows;
+}
+
 VariantResult runVariant(const Settings& s, const Variant& variant)
 {
   VariantResult v;
@@ -102,6 +130,7 @@ VariantResult runVariant(const Settings& s, const Variant& variant)
     v.scores = scoreSegmentation(readContours(seg / "contours.csv"), readContours(study / "truth/contours.csv"),
                                  readMarkers(seg / "markers.csv"), readMarkers(study / "truth/markers.csv"),
                                  3.0 / px);
+    v.slices = sliceRows(seg / "segmentation.json", v.scores);
     v.fit = runStage(s,
                      {"fit", "--contours", (seg / "contours.csv").string(), "--truth",
                       (study / "truth/surface_f00.vtp").string(), "-o", fit.string(), "--no-fem"},
@@ -204,6 +233,49 @@ void printGroups(const std::vector<VariantResult>& all)
   }
 }
 
+// Per option group: the SA slices' Dice (share >= 0.88, median) and whether confidence ranks
+// the bad ones first: of the slices with Dice < 0.88, how many are among the 5 % (at least
+// one) least sure of the group.
+void printSliceConfidence(const std::vector<VariantResult>& all)
+{
+  std::map<std::string, std::vector<const SliceRow*>> groups;
+  for (const auto& v : all)
+    for (const SliceRow& r : v.slices) {
+      groups[v.variant.group()].push_back(&r);
+      groups["all"].push_back(&r);
+    }
+  std::printf("\n| group | SA slices | Dice >= 0.88 | median Dice | Dice < 0.88 | of them in the 5 %% least sure |"
+              "\n|---|---|---|---|---|---|\n");
+  for (auto& [name, rows] : groups) {
+    std::vector<double> dice;
+    int good = 0, bad = 0;
+    for (const SliceRow* r : rows) {
+      dice.push_back(r->dice);
+      good += r->dice >= 0.88;
+      bad += r->dice < 0.88;
+    }
+    std::stable_sort(rows.begin(), rows.end(), [](const SliceRow* a, const SliceRow* b) {
+      return a->confidence < b->confidence;
+    });
+    const std::size_t lowest = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(0.05 * rows.size())));
+    int caught = 0;
+    for (std::size_t k = 0; k < lowest && k < rows.size(); ++k)
+      caught += rows[k]->dice < 0.88;
+    std::printf("| %s | %zu | %.1f %% | %.3f | %d | %d (%zu slices) |\n", name.c_str(), rows.size(),
+                100.0 * good / std::max<std::size_t>(1, rows.size()), medianOf(dice), bad, caught, lowest);
+  }
+}
+
+void writeSlicesCsv(const fs::path& path, const std::vector<VariantResult>& all)
+{
+  std::ofstream o(path);
+  o << "index,group,slice,dice,confidence,weakest\n";
+  for (const auto& v : all)
+    for (const SliceRow& r : v.slices)
+      o << v.variant.index << ',' << v.variant.group() << ',' << r.slice << ',' << r.dice << ',' << r.confidence
+        << ',' << r.weakest << '\n';
+}
+
 void writeCsv(const fs::path& path, const std::vector<VariantResult>& all)
 {
   std::ofstream o(path);
@@ -283,7 +355,9 @@ int main(int argc, char** argv)
   for (auto& t : pool)
     t.join();
   printGroups(results);
+  printSliceConfidence(results);
   writeCsv(s.work / "sweep.csv", results);
+  writeSlicesCsv(s.work / "slices.csv", results);
   int faults = 0;
   for (const auto& v : results)
     faults += faulted(v);

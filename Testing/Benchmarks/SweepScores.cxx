@@ -33,16 +33,23 @@ SegmentationScores scoreSegmentation(const std::vector<ContourPoint>& resultCont
 {
   SegmentationScores s;
   s.minSaDice = NAN;
+  std::map<std::string, std::vector<double>> perSlice;
   for (const ContourAgreement& a : compareContours(resultContours, truthContours)) {
     if (!a.inReference)
       continue;
     const bool sa = a.slice.rfind("SA", 0) == 0;
+    if (sa)
+      perSlice[a.slice].push_back(a.inResult ? a.dice : 0.0);
     if (!a.inResult) {
       ++(sa ? s.saMissing : s.laMissing);
     } else if (sa) {
       ++s.saCompared;
       s.minSaDice = std::isnan(s.minSaDice) ? a.dice : std::min(s.minSaDice, a.dice);
     }
+  }
+  for (auto& [slice, d] : perSlice) {
+    std::sort(d.begin(), d.end());
+    s.sliceDice[slice] = d[d.size() / 2];
   }
   // Markers: one to one, nearest pairs first, per slice frame.
   const auto truth = bySliceFrame(truthMarkers), result = bySliceFrame(resultMarkers);

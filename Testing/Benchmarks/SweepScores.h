@@ -6,6 +6,8 @@
 #include "tagmesh/segmentation/ContourTable.h"
 #include "tagmesh/segmentation/MarkerTable.h"
 
+#include <map>
+#include <string>
 #include <vector>
 
 namespace tagmesh::sweep {
@@ -15,6 +17,9 @@ struct SegmentationScores {
   int saCompared = 0, saMissing = 0, laMissing = 0;
   int truthMarkers = 0, resultMarkers = 0, matchedMarkers = 0, identitySwitches = 0;
   double medianErrorPx = 0;  ///< NaN without pairs
+  /// Each SA slice's myocardium Dice: the median over the frames the truth has (a frame
+  /// without our contours counts 0).
+  std::map<std::string, double> sliceDice;
   double recall() const;
   double precision() const;
 };

@@ -295,3 +295,33 @@ TEST(FitCommand, TwiceGivesByteIdenticalOutputs)
   EXPECT_EQ(inB, static_cast<std::size_t>(files));
   EXPECT_GT(files, 20);
 }
+
+TEST(FitCommand, UnsureSlicesAreLeftOutOfTheFitAndNamed)
+{
+  // The untagged study whose three basal slices sit on the wrong structure (SegmentCommand's
+  // test), with two LA slices: the fit leaves SA01-SA03 out, says so in summary.json and the
+  // report, and pairs no landmark on them. With them in, the fit is refused (their planes
+  // fall outside the model's cavity).
+  const fs::path dir = test::tempDir("fit-unsure");
+  ASSERT_EQ(test::runTagmesh("phantom --seed 9374 --snr 8.408 --sa-slices 8 --la-slices 2 --frames 4 --pixel-size "
+                             "2.087 --matrix 222 206 --no-tags -o " + (dir / "study").string()).exitCode, 0);
+  const auto r = test::runTagmesh("fit " + (dir / "study").string() + " --no-fem -o " + (dir / "out").string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto s = readJson(dir / "out/summary.json");
+  std::vector<std::string> named;
+  for (const auto& u : s["unsure_slices"]) {
+    named.push_back(u["name"]);
+    EXPECT_FALSE(u["used"].get<bool>()) << u.dump();
+  }
+  std::sort(named.begin(), named.end());
+  EXPECT_EQ(named, (std::vector<std::string>{"SA01", "SA02", "SA03"}));
+  for (const LandmarkPair& p : readLandmarks(dir / "out/landmarks.csv"))
+    EXPECT_TRUE(std::find(named.begin(), named.end(), p.slice) == named.end()) << p.slice;
+  const std::string html = readText(dir / "out/report.html");
+  EXPECT_NE(html.find("unsure slices"), std::string::npos);
+  EXPECT_NE(html.find("SA01 frame 0 (ED) - unsure"), std::string::npos);
+  const auto with = test::runTagmesh("fit " + (dir / "study").string() + " --no-fem --use-unsure-slices -o " +
+                                     (dir / "with").string());
+  EXPECT_EQ(with.exitCode, 2) << with.err;
+  EXPECT_NE(with.err.find("SA01"), std::string::npos) << with.err;
+}

@@ -10,6 +10,7 @@
 
 #include <fstream>
 #include <map>
+#include <set>
 
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -38,6 +39,49 @@ TEST(SegmentCommand, WritesTablesPointSetAndPictures)
   EXPECT_TRUE(fs::exists(out / "slices/SA04_f00.png"));
   EXPECT_TRUE(fs::exists(out / "slices/SA04_f07.png"));
   EXPECT_TRUE(fs::exists(out / "segmentation.json"));
+  // The demo's slices are all sure; every SA slice has its confidence terms.
+  const auto j = nlohmann::json::parse(std::ifstream(out / "segmentation.json"));
+  EXPECT_TRUE(j["unsure_slices"].empty()) << j["unsure_slices"].dump();
+  for (const auto& sl : j["slices"])
+    if (sl["role"] == "SA") {
+      ASSERT_TRUE(sl.contains("confidence")) << sl["name"];
+      EXPECT_GE(sl["confidence"]["value"].get<double>(), 0.5) << sl["name"];
+      EXPECT_LE(sl["confidence"]["value"].get<double>(), 1.0) << sl["name"];
+    }
+}
+
+TEST(SegmentCommand, SlicesOnTheWrongStructureAreNamedUnsure)
+{
+  // An untagged study whose three basal slices merge the LV with the RV or lose the pool
+  // (Dice 0-0.23): each is named in unsure_slices; the five right ones (0.85-0.98) are not.
+  const fs::path dir = test::tempDir("segment-unsure");
+  ASSERT_EQ(test::runTagmesh("phantom --seed 9374 --snr 8.408 --sa-slices 8 --la-slices 0 --frames 4 --pixel-size "
+                             "2.087 --matrix 222 206 --no-tags -o " + (dir / "study").string()).exitCode, 0);
+  const auto r = test::runTagmesh("segment " + (dir / "study").string() + " --no-pictures -o " + (dir / "out").string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::map<std::string, std::vector<double>> dice;
+  for (const ContourAgreement& a :
+       compareContours(readContours(dir / "out/contours.csv"), readContours(dir / "study/truth/contours.csv")))
+    if (a.inReference)
+      dice[a.slice].push_back(a.inResult ? a.dice : 0.0);
+  std::set<std::string> unsure;
+  const auto j = nlohmann::json::parse(std::ifstream(dir / "out/segmentation.json"));
+  for (const auto& u : j["unsure_slices"])
+    unsure.insert(u["name"].get<std::string>());
+  int bad = 0, good = 0;
+  for (auto& [slice, d] : dice) {
+    std::sort(d.begin(), d.end());
+    const double m = d[d.size() / 2];
+    if (m < 0.88) {
+      ++bad;
+      EXPECT_TRUE(unsure.count(slice)) << slice << " Dice " << m;
+    } else {
+      ++good;
+      EXPECT_FALSE(unsure.count(slice)) << slice << " Dice " << m;
+    }
+  }
+  EXPECT_EQ(bad, 3);
+  EXPECT_EQ(good, 5);
 }
 
 TEST(SegmentCommand, BadStudyExitsTwoWithOneLineAndNoOutput)

@@ -8,6 +8,7 @@
 #include "tagmesh/segmentation/LongAxisBoundary.h"
 #include "tagmesh/segmentation/MarkerTable.h"
 #include "tagmesh/segmentation/ShortAxisBoundary.h"
+#include "tagmesh/segmentation/SliceConfidence.h"
 #include "tagmesh/segmentation/Study.h"
 #include "tagmesh/segmentation/TagSpectrum.h"
 
@@ -29,9 +30,9 @@ struct SegmentationOptions {
   LongAxisBoundaryOptions longAxis;
   double notchWidth = 0.3;                 ///< tag suppression, fraction of the tag frequency
   std::optional<Eigen::Vector3d> seed;     ///< a point in the LV cavity (patient mm); default automatic
-  /// Initial endo/epi contours (patient mm) of some short-axis slices, e.g. drawn by hand at
-  /// end-diastole: each such slice starts from its contours at the frame nearest end-diastole
-  /// (centre and search band) instead of the automatic centre.
+  /// Endo/epi contours (patient mm) of some short-axis slices and frames, e.g. drawn by an
+  /// expert at end-diastole: kept as drawn at their frames (projected on the slice), the
+  /// frames between propagated from them, starting at the drawn frame nearest end-diastole.
   std::vector<ContourPoint> initialContours;
   bool markers = true;
   double localisationSigmaFactor = 0.4;    ///< markers tracked with the bank above, then placed with
@@ -62,6 +63,7 @@ struct SliceSegmentationReport {
   int framesWithContours = 0;
   std::map<std::string, int> leftOut;    ///< frames left out, by reason (the slice is unsure there)
   int markersAtEndDiastole = 0;
+  std::optional<SliceConfidence> confidence; ///< short-axis slices: how sure the contours are
 };
 
 struct StudySegmentation {
