@@ -240,6 +240,9 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
     summary["unsure_slices"] = unsureSlicesJson(seg);
     if (!r.useUnsureSlices)
       leaveOutUnsureSlices(summary["unsure_slices"], contours, markers);
+    else
+      for (auto& u : summary["unsure_slices"])
+        u["used"] = true;
     seconds["segmentation"] = since(t);
   } else {
     contours = readExternalContours(r.contours, r.columns);

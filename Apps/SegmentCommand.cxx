@@ -28,6 +28,7 @@ void addSegmentCommand(CLI::App& app, const GlobalOptions& global)
     std::string out;
     std::vector<double> seed;
     std::string initContours;
+    std::string points;
     bool noMarkers = false;
     bool noPictures = false;
     bool json = false;
@@ -39,11 +40,13 @@ void addSegmentCommand(CLI::App& app, const GlobalOptions& global)
       ->expected(3);
   cmd->add_option("--init-contours", args->initContours,
                   "contours.csv with endo/epi contours of some SA slices and frames (e.g. drawn at end-diastole): kept there, propagated to the other frames");
+  cmd->add_option("--points", args->points,
+                  "CSV slice,x,y,z: a point clicked in the LV cavity of some SA slices (patient mm), one each");
   cmd->add_flag("--no-markers", args->noMarkers, "Contours only");
   cmd->add_flag("--no-pictures", args->noPictures, "Do not draw the ED/ES slice pictures");
   cmd->add_flag("--json", args->json, "Print the summary as JSON");
   cmd->callback([args, &global]() {
-    refuseOutputOverInputs(args->out, {args->study, args->initContours});
+    refuseOutputOverInputs(args->out, {args->study, args->initContours, args->points});
     const auto t0 = std::chrono::steady_clock::now();
     ProgressBar bar(global.quiet);
     const Study study = loadStudy(args->study, [&](double f) { bar.update("reading", 0.1 * f); });
@@ -53,6 +56,8 @@ void addSegmentCommand(CLI::App& app, const GlobalOptions& global)
       opt.seed = Eigen::Vector3d(args->seed[0], args->seed[1], args->seed[2]);
     if (!args->initContours.empty())
       opt.initialContours = readContours(args->initContours);
+    if (!args->points.empty())
+      opt.points = readSlicePoints(args->points);
     const StudySegmentation seg =
         segmentStudy(study, opt, [&](double f, const std::string& what) { bar.update(what, 0.1 + 0.85 * f); });
     OutputStage stage(args->out);

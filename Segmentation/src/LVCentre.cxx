@@ -13,6 +13,30 @@
 
 namespace tagmesh {
 
+namespace {
+
+// Per component of `mask` (`labels` from cv::connectedComponents, `n` of them with the
+// background 0): its pixel farthest from the background, the centre of its largest inscribed
+// disc.
+std::vector<cv::Point> inscribedCentres(const cv::Mat& mask, const cv::Mat& labels, int n)
+{
+  cv::Mat dist;
+  cv::distanceTransform(mask, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  std::vector<float> best(n, -1.0f);
+  std::vector<cv::Point> at(n);
+  for (int y = 0; y < mask.rows; ++y)
+    for (int x = 0; x < mask.cols; ++x) {
+      const int l = labels.at<int>(y, x);
+      if (l > 0 && dist.at<float>(y, x) > best[l]) {
+        best[l] = dist.at<float>(y, x);
+        at[l] = {x, y};
+      }
+    }
+  return at;
+}
+
+} // namespace
+
 std::vector<BloodPoolCandidate> bloodPoolCandidates(const FloatImage& detagged, double pixelMm)
 {
   cv::Mat m = detail::toMat(detagged), s;
@@ -27,6 +51,9 @@ std::vector<BloodPoolCandidate> bloodPoolCandidates(const FloatImage& detagged, 
     x = std::max(x, static_cast<float>(t1));
   const double t2 = otsuThreshold(bright, mid, big);
   cv::Mat mask = s > t2;
+  cv::Mat labels;
+  const int components = cv::connectedComponents(mask, labels, 8, CV_32S);
+  const std::vector<cv::Point> inscribed = inscribedCentres(mask, labels, components);
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   std::vector<BloodPoolCandidate> out;
@@ -44,6 +71,13 @@ std::vector<BloodPoolCandidate> bloodPoolCandidates(const FloatImage& detagged, 
       continue;
     BloodPoolCandidate b;
     b.centre = {mo.m10 / mo.m00, mo.m01 / mo.m00};
+    // The centroid of a blob that is not one round pool (the LV and RV pools joined across a
+    // thin septum, untagged at end-diastole) lies between its parts, and the rays from it
+    // found the RV: take the centre of its largest inscribed disc, inside the LV, instead.
+    const cv::Point in = inscribed[labels.at<int>(c.front())];
+    const double radius = std::sqrt(area / M_PI);
+    if ((b.centre - Eigen::Vector2d(in.x, in.y)).norm() > 0.25 * radius)
+      b.centre = Eigen::Vector2d(in.x, in.y);
     b.areaMm2 = areaMm2;
     b.circularity = 4 * M_PI * area / std::max(1e-9, perimeter * perimeter);
     b.solidity = area / std::max(1e-9, cv::contourArea(hull));
@@ -53,6 +87,18 @@ std::vector<BloodPoolCandidate> bloodPoolCandidates(const FloatImage& detagged, 
   }
   std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
   return out;
+}
+
+std::vector<BloodPoolCandidate> clickedCandidate(const std::vector<BloodPoolCandidate>& automatic,
+                                                 const Eigen::Vector2d& point, double pixelMm)
+{
+  for (const BloodPoolCandidate& c : automatic) // best first
+    if ((c.centre - point).norm() * pixelMm <= std::max(10.0, std::sqrt(c.areaMm2 / M_PI))) {
+      BloodPoolCandidate chosen = c;
+      chosen.score = 1;
+      return {chosen};
+    }
+  return {BloodPoolCandidate{point, 0, 1, 1, 1}};
 }
 
 namespace {

@@ -2,14 +2,53 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace tagmesh {
 
-int tagLineIndex(const TagFamily& f, const Eigen::Vector2d& reference, const Eigen::Vector2d& p)
+namespace {
+
+// Tag-line coordinate of p: integer on the lines (line 0 through `reference`).
+double tagLineCoordinate(const TagFamily& f, const Eigen::Vector2d& reference, const Eigen::Vector2d& p)
 {
   double ku, kv;
   waveVector(f, ku, kv);
-  return static_cast<int>(std::lround(ku * (p.x() - reference.x()) + kv * (p.y() - reference.y())));
+  return ku * (p.x() - reference.x()) + kv * (p.y() - reference.y());
+}
+
+} // namespace
+
+int tagLineIndex(const TagFamily& f, const Eigen::Vector2d& reference, const Eigen::Vector2d& p)
+{
+  return static_cast<int>(std::lround(tagLineCoordinate(f, reference, p)));
+}
+
+std::vector<TrackedMarker> numberedGridMarkers(const std::vector<Eigen::Vector2d>& crossings, const TagFamily& a,
+                                               const TagFamily& b, const Eigen::Vector2d& reference, std::size_t slice)
+{
+  std::map<std::pair<int, int>, std::pair<double, Eigen::Vector2d>> best; // (i, j) -> (off lattice, crossing)
+  for (const Eigen::Vector2d& p : crossings) {
+    const double u = tagLineCoordinate(a, reference, p), v = tagLineCoordinate(b, reference, p);
+    const std::pair<int, int> ij(static_cast<int>(std::lround(u)), static_cast<int>(std::lround(v)));
+    const double off = std::hypot(u - ij.first, v - ij.second);
+    const auto it = best.find(ij);
+    if (it == best.end() || off < it->second.first)
+      best[ij] = {off, p};
+  }
+  std::vector<TrackedMarker> out;
+  for (const Eigen::Vector2d& p : crossings) { // in the crossings' order
+    const std::pair<int, int> ij(tagLineIndex(a, reference, p), tagLineIndex(b, reference, p));
+    if (best.at(ij).second != p)
+      continue;
+    TrackedMarker m;
+    m.kind = "grid";
+    m.i = ij.first;
+    m.j = ij.second;
+    m.id = gridMarkerId(slice, m.i, m.j);
+    m.p = m.start = p;
+    out.push_back(m);
+  }
+  return out;
 }
 
 void trackGridMarkers(std::vector<TrackedMarker>& markers, const TagFamilyResponse& a, const TagFamilyResponse& b,

@@ -132,6 +132,30 @@ std::vector<BloodPoolCandidate> poolCandidates(const std::vector<FloatImage>& de
   return c;
 }
 
+const char* const kNoSeed = "no blood pool found to seed the LV (pass --seed to give the LV centre)";
+const char* const kAboveBase = "no myocardium (above the base)";
+const char* const kBeyondApex = "no LV blood pool (beyond the apex, or another structure)";
+
+// A slice between two that show the LV at this frame is neither above the base nor beyond
+// the apex, however dark its wall or pool looks (a small heart's papillary muscles, coil
+// bias): those reasons are cleared. `order`: the slices along the stack.
+void keepBetweenLVSlices(std::vector<const char*>& reasons, const std::vector<std::size_t>& order)
+{
+  auto shows = [&](std::size_t k) { return reasons[order[k]] == nullptr; };
+  for (std::size_t k = 1; k + 1 < order.size(); ++k) {
+    const char*& r = reasons[order[k]];
+    if (r != kAboveBase && r != kBeyondApex)
+      continue;
+    bool before = false, after = false;
+    for (std::size_t j = 0; j < k; ++j)
+      before = before || shows(j);
+    for (std::size_t j = k + 1; j < order.size(); ++j)
+      after = after || shows(j);
+    if (before && after)
+      r = nullptr;
+  }
+}
+
 // " (SA01: reason; ...)": why each slice was left out, for the one-line error.
 std::string leftOutSummary(const std::vector<SliceSegmentationReport>& slices)
 {
@@ -203,12 +227,16 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
   std::vector<std::string> names;
   std::vector<std::map<int, ShortAxisBoundary>> given; // per SA slice: the user's contours by frame
   std::vector<int> start;                               // per SA slice: its first segmented frame
-  for (const ContourPoint& p : o.initialContours) {
-    const auto it = std::find_if(study.slices.begin(), study.slices.end(),
-                                 [&](const StudyImage& sl) { return sl.name == p.slice; });
-    if (it == study.slices.end() || it->role != SliceRole::SA)
+  auto isShortAxis = [&](const std::string& name) {
+    return std::any_of(study.slices.begin(), study.slices.end(),
+                       [&](const StudyImage& sl) { return sl.name == name && sl.role == SliceRole::SA; });
+  };
+  for (const ContourPoint& p : o.initialContours)
+    if (!isShortAxis(p.slice))
       throw Error("initial contours: the study has no short-axis slice named '" + p.slice + "'");
-  }
+  for (const SlicePoint& p : o.points)
+    if (!isShortAxis(p.slice))
+      throw Error("points: the study has no short-axis slice named '" + p.slice + "'");
   for (std::size_t s = 0; s < S; ++s)
     if (study.slices[s].role == SliceRole::SA) {
       sa.push_back(s);
@@ -220,13 +248,25 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       start.push_back(first < 0 ? study.endDiastolicFrame : first);
       if (first >= 0)
         candidates.push_back({BloodPoolCandidate{given.back().at(first).centre, 0, 1, 1, 1}});
-      else if (o.seed) {
-        const Eigen::Vector3d p = g.toPixel(*o.seed);
-        if (!detagged[s][0].inside(p.x(), p.y()))
-          throw Error(study.slices[s].name + ": the seed point projects outside the image");
-        candidates.push_back({BloodPoolCandidate{p.head<2>(), 0, 1, 1, 1}});
-      } else
-        candidates.push_back(poolCandidates(detagged[s], out.slices[s], study.endDiastolicFrame, pixelSize(g)));
+      else {
+        std::vector<BloodPoolCandidate> found =
+            poolCandidates(detagged[s], out.slices[s], study.endDiastolicFrame, pixelSize(g));
+        // A click on this slice, else the seed projected on it: the pool it falls in.
+        const auto click = std::find_if(o.points.begin(), o.points.end(),
+                                        [&](const SlicePoint& p) { return p.slice == study.slices[s].name; });
+        std::optional<Eigen::Vector3d> at;
+        if (click != o.points.end()) {
+          at = g.toPixel(click->x);
+          if (std::abs(at->z()) > 0.5 * std::max(g.thickness, g.columnSpacing) + 1e-6)
+            throw Error("points: the point of " + click->slice + " lies " + std::to_string(std::abs(at->z())) +
+                        " mm off its plane");
+        } else if (o.seed)
+          at = g.toPixel(*o.seed);
+        if (at && !detagged[s][0].inside(at->x(), at->y()))
+          throw Error(study.slices[s].name + ": the " + (click != o.points.end() ? "clicked" : "seed") +
+                      " point projects outside the image");
+        candidates.push_back(at ? clickedCandidate(found, at->head<2>(), pixelSize(g)) : found);
+      }
     }
   const std::vector<std::optional<Eigen::Vector2d>> centres = chooseLVCentres(candidates, geometry, names);
 
@@ -278,6 +318,13 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
   // bright at end-diastole that darkens later is a small cavity closing at end-systole (kept:
   // an apical slice of a small heart scored 0.95-0.97 Dice in those frames).
   std::vector<std::vector<bool>> keep(sa.size(), std::vector<bool>(frames, true));
+  std::vector<std::vector<bool>> paused(sa.size(), std::vector<bool>(frames, false)); // markers wait
+  std::vector<std::size_t> stackOrder(sa.size()); // the SA slices from one end of the stack
+  for (std::size_t i = 0; i < sa.size(); ++i)
+    stackOrder[i] = i;
+  std::sort(stackOrder.begin(), stackOrder.end(), [&](std::size_t a, std::size_t b) {
+    return geometry[a].center().dot(geometry.front().normal()) < geometry[b].center().dot(geometry.front().normal());
+  });
   std::vector<double> bloodAtEd;
   for (std::size_t i = 0; i < sa.size(); ++i)
     if (centres[i])
@@ -291,23 +338,33 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
         blood.push_back(bounds[i][f].bloodLevel);
       }
     const double typical = median(levels), typicalBlood = median(blood);
+    std::vector<const char*> reasons(sa.size(), nullptr);
+    std::vector<bool> dim(sa.size(), false); // wall or pool darker than the other slices'
     for (std::size_t i = 0; i < sa.size(); ++i) {
       const double level = bounds[i][f].wallLevel / std::max(1e-9, bounds[i][f].bloodLevel);
-      const char* reason = nullptr;
+      const bool darkWall = levels.size() >= 3 && level < o.minWallRatio * typical;
+      const bool darkPool = blood.size() >= 3 && bounds[i][f].bloodLevel < o.minBloodRatio * typicalBlood;
+      dim[i] = darkWall || darkPool;
+      const char*& reason = reasons[i];
       if (!centres[i])
-        reason = "no blood pool found to seed the LV (pass --seed to give the LV centre)";
+        reason = kNoSeed;
       else if (given[i].count(f))
         reason = nullptr; // drawn by the user: the LV is there
-      else if (levels.size() >= 3 && level < o.minWallRatio * typical)
-        reason = "no myocardium (above the base)";
-      else if (blood.size() >= 3 && bounds[i][f].bloodLevel < o.minBloodRatio * typicalBlood &&
-               bounds[i][ed].bloodLevel < o.minBloodRatio * typicalBloodAtEd)
-        reason = "no LV blood pool (beyond the apex, or another structure)";
+      else if (darkWall)
+        reason = kAboveBase;
+      else if (darkPool && bounds[i][ed].bloodLevel < o.minBloodRatio * typicalBloodAtEd)
+        reason = kBeyondApex;
       else if (bounds[i][f].epi.empty())
         reason = "no wall found";
-      keep[i][f] = !reason;
-      if (reason) {
-        ++out.slices[sa[i]].leftOut[reason];
+    }
+    keepBetweenLVSlices(reasons, stackOrder);
+    for (std::size_t i = 0; i < sa.size(); ++i) {
+      keep[i][f] = !reasons[i];
+      // Kept against its levels (a closing cavity, a slice between LV slices): its contours
+      // stand, but its tags, pressed into a thick wall, are not followed (identity switches).
+      paused[i][f] = keep[i][f] && dim[i] && !given[i].count(f);
+      if (reasons[i]) {
+        ++out.slices[sa[i]].leftOut[reasons[i]];
         continue;
       }
       const StudyImage& sl = study.slices[sa[i]];
@@ -332,6 +389,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     analysed.push_back(s);
     bounds.emplace_back(frames);
     keep.emplace_back(frames, false);
+    paused.emplace_back(frames, false);
     const StudyImage& sl = study.slices[s];
     const SliceGeometry& g = sl.image.geometry;
     std::optional<ShortAxisBoundary> previous;
@@ -409,7 +467,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     std::vector<TrackedMarker> tracked;
     bool first = true;
     for (int f : frameOrder(study.endDiastolicFrame, frames)) {
-      if (!keep[i][f]) { // the slice shows no myocardium now: its markers wait where they were
+      if (!keep[i][f] || paused[i][f]) { // no myocardium, or unsure of it: its markers wait where they were
         for (auto& m : tracked)
           m.velocity.setZero();
         first = false;
@@ -422,15 +480,8 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
         first = false;
         const Eigen::Vector2d ref = endo.empty() ? bounds[i][f].centre : contourCentroid(endo);
         if (fam.size() >= 2)
-          for (const Eigen::Vector2d& p : detectTagCrossings(responses[0], responses[1], endo, epi)) {
-            TrackedMarker m;
-            m.kind = "grid";
-            m.i = tagLineIndex(fam[0], ref, p);
-            m.j = tagLineIndex(fam[1], ref, p);
-            m.id = gridMarkerId(s, m.i, m.j);
-            m.p = m.start = p;
-            tracked.push_back(m);
-          }
+          tracked = numberedGridMarkers(detectTagCrossings(responses[0], responses[1], endo, epi), fam[0], fam[1],
+                                        ref, s);
         for (int family = 0; family < static_cast<int>(std::min<std::size_t>(2, fam.size())); ++family)
           for (const char* kind : {"endo", "epi"})
             for (const ContourTagPoint& c : contourTagCrossings(responses[family], kind[1] == 'n' ? endo : epi)) {

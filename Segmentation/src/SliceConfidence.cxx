@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 
 namespace tagmesh {
 namespace {
@@ -168,19 +167,21 @@ std::vector<SliceConfidence> shortAxisConfidence(const std::vector<SliceContours
   for (std::size_t k = 0; k < at.size(); ++k) {
     std::vector<Eigen::Vector3d> others;
     std::vector<double> otherWalls;
-    std::optional<std::size_t> nearest;
+    std::vector<std::pair<double, double>> byDistance; // (distance, |log epicardial area ratio|)
     for (std::size_t m = 0; m < at.size(); ++m)
       if (m != k) {
         others.push_back(centre[m]);
         otherWalls.push_back(wallMm[m]);
-        if (!nearest || (centre[m] - centre[k]).norm() < (centre[*nearest] - centre[k]).norm())
-          nearest = m;
+        byDistance.emplace_back((centre[m] - centre[k]).norm(),
+                                std::abs(std::log(std::max(1e-9, epiArea[k]) / std::max(1e-9, epiArea[m]))));
       }
+    std::sort(byDistance.begin(), byDistance.end());
     SliceConfidence& c = out[at[k]];
     // Breath-hold misregistration moves slices up to about 5 mm off the line.
     c.centreLine = confidenceRamp(lineDistance(others, centre[k]), 15.0, 7.0);
     const double wall = std::abs(std::log(std::max(1e-9, wallMm[k]) / std::max(1e-9, median(otherWalls))));
-    const double area = std::abs(std::log(std::max(1e-9, epiArea[k]) / std::max(1e-9, epiArea[*nearest])));
+    // The better of the two nearest slices: one wrong neighbour does not make a slice unsure.
+    const double area = std::min(byDistance[0].second, byDistance[1].second);
     c.neighbours = std::min(confidenceRamp(wall, std::log(3.0), std::log(1.6)),
                             confidenceRamp(area, std::log(4.0), std::log(2.0)));
   }

@@ -526,6 +526,15 @@ std::vector<Case> makeCases()
   add("segment_seed_wrong_count", "segment {fx}/study -o {out} --seed 1 2", "--seed");
   add("segment_seed_off_the_images", "segment {fx}/study -o {out} --seed 9999 9999 9999", "seed");
   add("segment_init_contours_missing", "segment {fx}/study -o {out} --init-contours {case}/none.csv", "none.csv");
+  const std::string pts = "segment {fx}/study -o {out} --points {case}/p.csv";
+  add("segment_points_missing", "segment {fx}/study -o {out} --points {case}/none.csv", "none.csv");
+  add("segment_points_unknown_slice", pts, "no short-axis slice named 'SA99'",
+      [](auto d, auto) { write(d / "p.csv", "slice,x,y,z\nSA99,0,0,0\n"); });
+  add("segment_points_slice_twice", pts, "one point per slice",
+      [](auto d, auto) { write(d / "p.csv", "slice,x,y,z\nSA01,0,0,0\nSA01,1,1,1\n"); });
+  add("segment_points_no_z", pts, "'z'", [](auto d, auto) { write(d / "p.csv", "slice,x,y\nSA01,0,0\n"); });
+  add("segment_points_off_the_plane", pts, "off its plane",
+      [](auto d, auto) { write(d / "p.csv", "slice,x,y,z\nSA01,9999,9999,9999\n"); });
   add("landmarks_zero_sa_points", "landmarks --contours {fx}/seg/contours.csv --model {fx}/model.vtp --sa-points 0 -o {out}",
       "--sa-points");
   add("deform_unknown_method", "deform --model {fx}/model.vtp --landmarks {fx}/lm/landmarks.csv --method rbf -o {out}", "--method");

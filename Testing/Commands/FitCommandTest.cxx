@@ -298,30 +298,34 @@ TEST(FitCommand, TwiceGivesByteIdenticalOutputs)
 
 TEST(FitCommand, UnsureSlicesAreLeftOutOfTheFitAndNamed)
 {
-  // The untagged study whose three basal slices sit on the wrong structure (SegmentCommand's
-  // test), with two LA slices: the fit leaves SA01-SA03 out, says so in summary.json and the
-  // report, and pairs no landmark on them. With them in, the fit is refused (their planes
-  // fall outside the model's cavity).
+  // A small heart with every realism option, whose basal slice SA01 the segmentation is
+  // unsure of (its epicardium jumps between frames; Dice 0.78-0.91): the fit leaves it out,
+  // says so in summary.json and the report, and pairs no landmark on it; with
+  // --use-unsure-slices it is fitted, and marked used.
   const fs::path dir = test::tempDir("fit-unsure");
-  ASSERT_EQ(test::runTagmesh("phantom --seed 9374 --snr 8.408 --sa-slices 8 --la-slices 2 --frames 4 --pixel-size "
-                             "2.087 --matrix 222 206 --no-tags -o " + (dir / "study").string()).exitCode, 0);
-  const auto r = test::runTagmesh("fit " + (dir / "study").string() + " --no-fem -o " + (dir / "out").string());
-  ASSERT_EQ(r.exitCode, 0) << r.err;
-  const auto s = readJson(dir / "out/summary.json");
-  std::vector<std::string> named;
-  for (const auto& u : s["unsure_slices"]) {
-    named.push_back(u["name"]);
-    EXPECT_FALSE(u["used"].get<bool>()) << u.dump();
+  ASSERT_EQ(test::runTagmesh("phantom --realism high --seed 31 --frames 4 --matrix 160 --pixel-size 1.8 -o " +
+                             (dir / "study").string()).exitCode, 0);
+  for (const bool use : {false, true}) {
+    const fs::path out = dir / (use ? "with" : "without");
+    const auto r = test::runTagmesh("fit " + (dir / "study").string() + " --no-fem -o " + out.string() +
+                                    (use ? " --use-unsure-slices" : ""));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto s = readJson(out / "summary.json");
+    std::vector<std::string> named;
+    for (const auto& u : s["unsure_slices"]) {
+      named.push_back(u["name"]);
+      EXPECT_EQ(u["used"].get<bool>(), use) << u.dump();
+    }
+    EXPECT_EQ(named, (std::vector<std::string>{"SA01"}));
+    int onIt = 0;
+    for (const LandmarkPair& p : readLandmarks(out / "landmarks.csv"))
+      onIt += p.slice == "SA01";
+    if (use)
+      EXPECT_GT(onIt, 0);
+    else
+      EXPECT_EQ(onIt, 0);
+    const std::string html = readText(out / "report.html");
+    EXPECT_NE(html.find("unsure slices"), std::string::npos);
+    EXPECT_NE(html.find("SA01 frame 0 (ED) - unsure"), std::string::npos);
   }
-  std::sort(named.begin(), named.end());
-  EXPECT_EQ(named, (std::vector<std::string>{"SA01", "SA02", "SA03"}));
-  for (const LandmarkPair& p : readLandmarks(dir / "out/landmarks.csv"))
-    EXPECT_TRUE(std::find(named.begin(), named.end(), p.slice) == named.end()) << p.slice;
-  const std::string html = readText(dir / "out/report.html");
-  EXPECT_NE(html.find("unsure slices"), std::string::npos);
-  EXPECT_NE(html.find("SA01 frame 0 (ED) - unsure"), std::string::npos);
-  const auto with = test::runTagmesh("fit " + (dir / "study").string() + " --no-fem --use-unsure-slices -o " +
-                                     (dir / "with").string());
-  EXPECT_EQ(with.exitCode, 2) << with.err;
-  EXPECT_NE(with.err.find("SA01"), std::string::npos) << with.err;
 }

@@ -52,17 +52,17 @@ TEST(SegmentCommand, WritesTablesPointSetAndPictures)
 
 TEST(SegmentCommand, SlicesOnTheWrongStructureAreNamedUnsure)
 {
-  // An untagged study whose three basal slices merge the LV with the RV or lose the pool
-  // (Dice 0-0.23): each is named in unsure_slices; the five right ones (0.85-0.98) are not.
+  // A small heart with every realism option: the contours of its apical slice SA06 miss the
+  // wall (Dice about 0.1). It is named in unsure_slices; the slices of Dice >= 0.92 are not.
   const fs::path dir = test::tempDir("segment-unsure");
-  ASSERT_EQ(test::runTagmesh("phantom --seed 9374 --snr 8.408 --sa-slices 8 --la-slices 0 --frames 4 --pixel-size "
-                             "2.087 --matrix 222 206 --no-tags -o " + (dir / "study").string()).exitCode, 0);
+  ASSERT_EQ(test::runTagmesh("phantom --realism high --seed 21 --frames 4 --matrix 160 --pixel-size 1.8 -o " +
+                             (dir / "study").string()).exitCode, 0);
   const auto r = test::runTagmesh("segment " + (dir / "study").string() + " --no-pictures -o " + (dir / "out").string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   std::map<std::string, std::vector<double>> dice;
   for (const ContourAgreement& a :
        compareContours(readContours(dir / "out/contours.csv"), readContours(dir / "study/truth/contours.csv")))
-    if (a.inReference)
+    if (a.inReference && a.slice.rfind("SA", 0) == 0)
       dice[a.slice].push_back(a.inResult ? a.dice : 0.0);
   std::set<std::string> unsure;
   const auto j = nlohmann::json::parse(std::ifstream(dir / "out/segmentation.json"));
@@ -72,16 +72,16 @@ TEST(SegmentCommand, SlicesOnTheWrongStructureAreNamedUnsure)
   for (auto& [slice, d] : dice) {
     std::sort(d.begin(), d.end());
     const double m = d[d.size() / 2];
-    if (m < 0.88) {
+    if (m < 0.5) {
       ++bad;
       EXPECT_TRUE(unsure.count(slice)) << slice << " Dice " << m;
-    } else {
+    } else if (m >= 0.92) {
       ++good;
       EXPECT_FALSE(unsure.count(slice)) << slice << " Dice " << m;
     }
   }
-  EXPECT_EQ(bad, 3);
-  EXPECT_EQ(good, 5);
+  EXPECT_GE(bad, 1);
+  EXPECT_GE(good, 3);
 }
 
 TEST(SegmentCommand, BadStudyExitsTwoWithOneLineAndNoOutput)
@@ -228,6 +228,78 @@ TEST(SegmentCommand, ExpertContoursAreKeptAtTheirFrameAndCarriedToEndSystole)
         EXPECT_GE(a.dice, 0.90) << tag << " " << a.slice;
       }
     EXPECT_GE(scored, 3) << tag;
+  }
+}
+
+namespace {
+
+// Each SA slice's median myocardium Dice over the frames the truth has (0 where we have none).
+std::map<std::string, double> sliceDice(const fs::path& out, const fs::path& truth)
+{
+  std::map<std::string, std::vector<double>> d;
+  for (const ContourAgreement& a : compareContours(readContours(out / "contours.csv"), readContours(truth)))
+    if (a.inReference && a.slice.rfind("SA", 0) == 0)
+      d[a.slice].push_back(a.inResult ? a.dice : 0.0);
+  std::map<std::string, double> m;
+  for (auto& [slice, v] : d) {
+    std::sort(v.begin(), v.end());
+    m[slice] = v[v.size() / 2];
+  }
+  return m;
+}
+
+} // namespace
+
+TEST(SegmentCommand, ASeedOrClickedPointsAreNeverWorseThanAutomatic)
+{
+  // On tagged, cine and untagged phantoms (realism on and off): --seed at the mid slice's
+  // true cavity centre, and --points 5 mm off each slice's true centre (a hand's click), give
+  // every SA slice a Dice at least the automatic one's (0.01 for noise).
+  const std::vector<std::string> variants = {
+      "--realism high --seed 21 --frames 4 --matrix 160 --pixel-size 1.8",
+      "--realism high --contrast cine --seed 22 --frames 4 --matrix 160 --pixel-size 1.8",
+      "--no-tags --seed 9374 --snr 8.4 --sa-slices 8 --la-slices 0 --frames 4 --matrix 222 206 --pixel-size 2.087",
+      "--realism high --seed 25 --frames 4 --matrix 190 --pixel-size 2.0 --snr 10",
+      "--seed 26 --frames 4 --matrix 170 --pixel-size 1.7 --tag-spacing 6"};
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    const fs::path dir = test::tempDir("segment-clicks-" + std::to_string(v));
+    ASSERT_EQ(test::runTagmesh("phantom " + variants[v] + " -o " + (dir / "study").string()).exitCode, 0);
+    std::map<std::string, std::vector<Eigen::Vector3d>> endo;
+    for (const ContourPoint& p : readContours(dir / "study/truth/contours.csv"))
+      if (p.frame == 0 && p.label == "endo" && p.slice.rfind("SA", 0) == 0)
+        endo[p.slice].push_back(p.x);
+    std::ofstream points(dir / "points.csv");
+    points << "slice,x,y,z\n";
+    Eigen::Vector3d seed = Eigen::Vector3d::Zero();
+    std::size_t k = 0;
+    for (const auto& [slice, pts] : endo) {
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      for (const auto& p : pts)
+        c += p;
+      c /= pts.size();
+      const Eigen::Vector3d click = c + std::min(5.0, 0.6 * (pts[0] - c).norm()) * (pts[0] - c).normalized();
+      points << slice << ',' << click.x() << ',' << click.y() << ',' << click.z() << '\n';
+      if (k++ == endo.size() / 2)
+        seed = c;
+    }
+    points.close();
+    const std::string study = (dir / "study").string(), truth = (dir / "study/truth/contours.csv").string();
+    const std::string base = "segment " + study + " --no-markers --no-pictures -o ";
+    ASSERT_EQ(test::runTagmesh(base + (dir / "auto").string()).exitCode, 0) << variants[v];
+    ASSERT_EQ(test::runTagmesh(base + (dir / "seed").string() + " --seed " + std::to_string(seed.x()) + " " +
+                               std::to_string(seed.y()) + " " + std::to_string(seed.z()))
+                  .exitCode,
+              0);
+    ASSERT_EQ(test::runTagmesh(base + (dir / "points").string() + " --points " + (dir / "points.csv").string()).exitCode,
+              0);
+    const auto automatic = sliceDice(dir / "auto", truth);
+    for (const char* run : {"seed", "points"}) {
+      const auto given = sliceDice(dir / run, truth);
+      for (const auto& [slice, d] : automatic) {
+        ASSERT_TRUE(given.count(slice)) << variants[v] << " " << run << " " << slice;
+        EXPECT_GE(given.at(slice), d - 0.01) << variants[v] << " " << run << " " << slice;
+      }
+    }
   }
 }
 

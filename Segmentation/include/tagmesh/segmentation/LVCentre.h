@@ -24,6 +24,12 @@ struct BloodPoolCandidate {
 /// Bright round regions of a de-tagged short-axis image, best first.
 std::vector<BloodPoolCandidate> bloodPoolCandidates(const FloatImage& detagged, double pixelMm);
 
+/// The pool a point in the cavity (a click, or the seed on this slice; pixels) falls in: the
+/// best-scored candidate whose centre lies within its equivalent radius (at least 10 mm) of
+/// the point, else a candidate at the point itself. The one candidate, weighted to win.
+std::vector<BloodPoolCandidate> clickedCandidate(const std::vector<BloodPoolCandidate>& automatic,
+                                                 const Eigen::Vector2d& point, double pixelMm);
+
 /// One centre (pixels) per slice; each slice's candidates in order of preference. With fewer
 /// than three slices having a candidate, each slice's first (none without one: it is left
 /// out). Otherwise along the LV axis: of the lines through two slices' candidates, within 30

@@ -30,6 +30,13 @@ struct TrackedMarker {
 /// (valid at end-diastole, where tags are straight as applied).
 int tagLineIndex(const TagFamily& family, const Eigen::Vector2d& reference, const Eigen::Vector2d& p);
 
+/// Grid markers for the end-diastolic crossings of slice `slice`, numbered by their lines of
+/// `a` and `b` from `reference`. Crossings that round to the same pair of lines (tags under
+/// 3 px apart, the spacing a little off) would share an id: the one nearest its lattice
+/// point is kept.
+std::vector<TrackedMarker> numberedGridMarkers(const std::vector<Eigen::Vector2d>& crossings, const TagFamily& a,
+                                               const TagFamily& b, const Eigen::Vector2d& reference, std::size_t slice);
+
 /// Advances the live grid markers, each Newton search starting from its last position plus
 /// its last displacement (the heart moves smoothly), and failing when it moves farther than
 /// `maxMove` from that prediction to the frame of `a`/`b` (contours of that frame).

@@ -9,6 +9,7 @@
 #include "tagmesh/segmentation/MarkerTable.h"
 #include "tagmesh/segmentation/ShortAxisBoundary.h"
 #include "tagmesh/segmentation/SliceConfidence.h"
+#include "tagmesh/segmentation/SlicePoints.h"
 #include "tagmesh/segmentation/Study.h"
 #include "tagmesh/segmentation/TagSpectrum.h"
 
@@ -29,7 +30,11 @@ struct SegmentationOptions {
   ShortAxisBoundaryOptions boundary;
   LongAxisBoundaryOptions longAxis;
   double notchWidth = 0.3;                 ///< tag suppression, fraction of the tag frequency
-  std::optional<Eigen::Vector3d> seed;     ///< a point in the LV cavity (patient mm); default automatic
+  /// A point in the LV cavity (patient mm), projected on every SA slice; each slice starts in
+  /// the blood pool it falls in (or at it, when none was found there). Default automatic.
+  std::optional<Eigen::Vector3d> seed;
+  /// Points clicked in the cavity of some SA slices (one each), as the seed for their slice.
+  std::vector<SlicePoint> points;
   /// Endo/epi contours (patient mm) of some short-axis slices and frames, e.g. drawn by an
   /// expert at end-diastole: kept as drawn at their frames (projected on the slice), the
   /// frames between propagated from them, starting at the drawn frame nearest end-diastole.
