@@ -1,6 +1,7 @@
 #include "tagmesh/segmentation/Study.h"
 
 #include "tagmesh/segmentation/Error.h"
+#include "tagmesh/segmentation/SeriesRole.h"
 #include "tagmesh/segmentation/SliceImageIO.h"
 
 #include <algorithm>
@@ -51,10 +52,13 @@ void classifySliceRoles(std::vector<StudyImage>& slices)
     }
   }
   for (auto& s : slices)
-    if (!s.roleGiven)
-      s.role = std::abs(s.image.geometry.normal().dot(slices[bestSeed].image.geometry.normal())) >= cosTol
+    if (!s.roleGiven) {
+      const std::optional<SliceRole> named = roleFromSeriesName(s.name);
+      s.role = named ? *named
+               : std::abs(s.image.geometry.normal().dot(slices[bestSeed].image.geometry.normal())) >= cosTol
                    ? SliceRole::SA
                    : SliceRole::LA;
+    }
 }
 
 namespace {

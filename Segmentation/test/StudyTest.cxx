@@ -1,6 +1,7 @@
 // Loading studies: DICOM folders grouped into slices, roles from orientation, clear errors.
 #include "tagmesh/segmentation/Error.h"
 #include "tagmesh/segmentation/SliceImageIO.h"
+#include "tagmesh/segmentation/SeriesRole.h"
 #include "tagmesh/segmentation/Study.h"
 #include "tagmesh/test/TestSupport.h"
 
@@ -112,4 +113,25 @@ TEST(Study, FramesWithoutTriggerTimeAreOrderedByInstanceAndDuplicatesRefused)
         << e;
     EXPECT_NE(e.find("the same TriggerTime (0018,1060) 0 and InstanceNumber (0020,0013) 2"), std::string::npos) << e;
   }
+}
+
+TEST(Study, SeriesNamesGiveRolesWhereTheySayOne)
+{
+  const std::pair<const char*, std::optional<SliceRole>> cases[] = {
+      {"cine_sa_3", SliceRole::SA},      {"SAX", SliceRole::SA},       {"CINE SHORT AXIS 5", SliceRole::SA},
+      {"cine_2ch", SliceRole::LA},       {"4CH", SliceRole::LA},       {"cine3ch", SliceRole::LA},
+      {"LVOT", SliceRole::LA},           {"CH2 cine", SliceRole::LA},  {"long axis", SliceRole::LA},
+      {"sagittal localiser", std::nullopt}, {"cine_tagging_grid", std::nullopt}, {"S12", std::nullopt},
+      {"sa and 4ch", std::nullopt}};
+  for (const auto& [name, role] : cases)
+    EXPECT_EQ(roleFromSeriesName(name), role) << name;
+  // The name wins over the orientation: four parallel slices, one of them named 2ch.
+  std::vector<StudyImage> slices(4);
+  for (std::size_t k = 0; k < slices.size(); ++k) {
+    slices[k].name = k == 2 ? "cine_2ch" : "cine_sa_" + std::to_string(k);
+    slices[k].image.geometry.columns = slices[k].image.geometry.rows = 8;
+  }
+  classifySliceRoles(slices);
+  for (std::size_t k = 0; k < slices.size(); ++k)
+    EXPECT_EQ(slices[k].role, k == 2 ? SliceRole::LA : SliceRole::SA) << slices[k].name;
 }

@@ -40,8 +40,9 @@ struct Study {
 /// is called while reading. Throws Error naming the file for unreadable or inconsistent input.
 Study loadStudy(const std::filesystem::path& path, const std::function<void(double)>& progress = {});
 
-/// Short-axis slices are the largest group with parallel normals (within 20 degrees); the
-/// rest are long-axis. Roles given by a manifest are kept.
+/// A slice whose series name says its role (SeriesRole.h) takes it; of the others,
+/// short-axis slices are the largest group with parallel normals (within 20 degrees), the
+/// rest long-axis. Roles given by a manifest are kept.
 void classifySliceRoles(std::vector<StudyImage>& slices);
 
 } // namespace tagmesh
