@@ -4,7 +4,7 @@
 #  1. the unit and integration suite under an X server, every sanitizer finding fatal, leak
 #     checking on. Mesa's GL driver is preloaded so that it stays resident: VTK's off-screen
 #     rendering loads and unloads it, and LeakSanitizer cannot attribute (or suppress) what an
-#     unloaded library still held. Five long end-to-end tests are left out of this pass: each
+#     unloaded library still held. Nine long end-to-end tests are left out of this pass: each
 #     repeats, at a size ASan makes take minutes, code paths other tests run (docs/reliability.md).
 #  2. the fuzz targets (ctest label `fuzz`), a fixed number of runs from fixed seeds each.
 # Usage: bash scripts/test-sanitizers.sh [--no-fuzz]
@@ -26,7 +26,9 @@ if [ -z "$gl_driver" ]; then
 fi
 long='^(ExampleData\.IsWhatThePhantomProducesForItsRecordedOptions|FitCommand\.TwiceGivesByteIdenticalOutputs'
 long+='|Interrupt\.KilledFitLeavesNoPartialFiles|BuildModel\.DenseStackGivesAClosedAccurateWellShapedModel'
-long+='|SegmentCommand\.AnApicalWallIsNotTheTailOfTheCavityEdge)$'
+long+='|SegmentCommand\.AnApicalWallIsNotTheTailOfTheCavityEdge|SegmentCommand\.ASeedOrClickedPointsAreNeverWorseThanAutomatic'
+long+='|SegmentCommand\.ExpertContoursAreKeptAtTheirFrameAndCarriedToEndSystole'
+long+='|SegmentCommand\.SlicesOnTheWrongStructureAreNamedUnsure|FitCommand\.UnsureSlicesAreLeftOutOfTheFitAndNamed)$'
 cd build-asan
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 LD_PRELOAD="$gl_driver" ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 \
