@@ -26,26 +26,26 @@ int tagLineIndex(const TagFamily& f, const Eigen::Vector2d& reference, const Eig
 std::vector<TrackedMarker> numberedGridMarkers(const std::vector<Eigen::Vector2d>& crossings, const TagFamily& a,
                                                const TagFamily& b, const Eigen::Vector2d& reference, std::size_t slice)
 {
-  std::map<std::pair<int, int>, std::pair<double, Eigen::Vector2d>> best; // (i, j) -> (off lattice, crossing)
-  for (const Eigen::Vector2d& p : crossings) {
-    const double u = tagLineCoordinate(a, reference, p), v = tagLineCoordinate(b, reference, p);
-    const std::pair<int, int> ij(static_cast<int>(std::lround(u)), static_cast<int>(std::lround(v)));
-    const double off = std::hypot(u - ij.first, v - ij.second);
-    const auto it = best.find(ij);
+  std::vector<std::pair<int, int>> lines; // each crossing's (i, j)
+  std::map<std::pair<int, int>, std::pair<double, std::size_t>> best; // (i, j) -> (off lattice, crossing)
+  for (std::size_t k = 0; k < crossings.size(); ++k) {
+    const double u = tagLineCoordinate(a, reference, crossings[k]), v = tagLineCoordinate(b, reference, crossings[k]);
+    lines.emplace_back(static_cast<int>(std::lround(u)), static_cast<int>(std::lround(v)));
+    const double off = std::hypot(u - lines.back().first, v - lines.back().second);
+    const auto it = best.find(lines.back());
     if (it == best.end() || off < it->second.first)
-      best[ij] = {off, p};
+      best[lines.back()] = {off, k};
   }
   std::vector<TrackedMarker> out;
-  for (const Eigen::Vector2d& p : crossings) { // in the crossings' order
-    const std::pair<int, int> ij(tagLineIndex(a, reference, p), tagLineIndex(b, reference, p));
-    if (best.at(ij).second != p)
+  for (std::size_t k = 0; k < crossings.size(); ++k) { // in the crossings' order
+    if (best.at(lines[k]).second != k)
       continue;
     TrackedMarker m;
     m.kind = "grid";
-    m.i = ij.first;
-    m.j = ij.second;
+    m.i = lines[k].first;
+    m.j = lines[k].second;
     m.id = gridMarkerId(slice, m.i, m.j);
-    m.p = m.start = p;
+    m.p = m.start = crossings[k];
     out.push_back(m);
   }
   return out;

@@ -141,19 +141,15 @@ const char* const kBeyondApex = "no LV blood pool (beyond the apex, or another s
 // bias): those reasons are cleared. `order`: the slices along the stack.
 void keepBetweenLVSlices(std::vector<const char*>& reasons, const std::vector<std::size_t>& order)
 {
-  auto shows = [&](std::size_t k) { return reasons[order[k]] == nullptr; };
-  for (std::size_t k = 1; k + 1 < order.size(); ++k) {
-    const char*& r = reasons[order[k]];
-    if (r != kAboveBase && r != kBeyondApex)
-      continue;
-    bool before = false, after = false;
-    for (std::size_t j = 0; j < k; ++j)
-      before = before || shows(j);
-    for (std::size_t j = k + 1; j < order.size(); ++j)
-      after = after || shows(j);
-    if (before && after)
-      r = nullptr;
-  }
+  std::vector<std::size_t> showing; // positions along the stack of the slices that show the LV
+  for (std::size_t k = 0; k < order.size(); ++k)
+    if (!reasons[order[k]])
+      showing.push_back(k);
+  if (showing.size() < 2)
+    return;
+  for (std::size_t k = showing.front() + 1; k < showing.back(); ++k)
+    if (reasons[order[k]] == kAboveBase || reasons[order[k]] == kBeyondApex)
+      reasons[order[k]] = nullptr;
 }
 
 // " (SA01: reason; ...)": why each slice was left out, for the one-line error.
