@@ -4,8 +4,9 @@
 #  1. the unit and integration suite under an X server, every sanitizer finding fatal, leak
 #     checking on. Mesa's GL driver is preloaded so that it stays resident: VTK's off-screen
 #     rendering loads and unloads it, and LeakSanitizer cannot attribute (or suppress) what an
-#     unloaded library still held. Nine long end-to-end tests are left out of this pass: each
-#     repeats, at a size ASan makes take minutes, code paths other tests run (docs/reliability.md).
+#     unloaded library still held. Eleven long tests are left out of this pass: each repeats, at a
+#     size ASan makes take minutes, code paths other tests run, or (the install check) builds
+#     a downstream project that sanitizers add nothing to (docs/reliability.md).
 #  2. the fuzz targets (ctest label `fuzz`), a fixed number of runs from fixed seeds each.
 # Usage: bash scripts/test-sanitizers.sh [--no-fuzz]
 set -euo pipefail
@@ -28,7 +29,8 @@ long='^(ExampleData\.IsWhatThePhantomProducesForItsRecordedOptions|FitCommand\.T
 long+='|Interrupt\.KilledFitLeavesNoPartialFiles|BuildModel\.DenseStackGivesAClosedAccurateWellShapedModel'
 long+='|SegmentCommand\.AnApicalWallIsNotTheTailOfTheCavityEdge|SegmentCommand\.ASeedOrClickedPointsAreNeverWorseThanAutomatic'
 long+='|SegmentCommand\.ExpertContoursAreKeptAtTheirFrameAndCarriedToEndSystole'
-long+='|SegmentCommand\.SlicesOnTheWrongStructureAreNamedUnsure|FitCommand\.UnsureSlicesAreLeftOutOfTheFitAndNamed)$'
+long+='|SegmentCommand\.SlicesOnTheWrongStructureAreNamedUnsure|FitCommand\.UnsureSlicesAreLeftOutOfTheFitAndNamed'
+long+='|SegmentationAccuracy\.PhantomStudyMeetsTheAcceptanceBounds|Install\.DownstreamFindPackage)$'
 cd build-asan
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 LD_PRELOAD="$gl_driver" ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 \

@@ -12,7 +12,7 @@ set(targets
   ContourTable:contours:125000
   LandmarkTable:landmarks:225000
   ContourMapping:mapping:400000
-  MeshFrontDoor:mesh:75000
+  MeshFrontDoor:mesh:40000
   FemRoundTrip:fem:17500)
 foreach(t IN LISTS targets)
   string(REPLACE ":" ";" parts ${t})
