@@ -4,7 +4,7 @@
 #  1. the unit and integration suite under an X server, every sanitizer finding fatal, leak
 #     checking on. Mesa's GL driver is preloaded so that it stays resident: VTK's off-screen
 #     rendering loads and unloads it, and LeakSanitizer cannot attribute (or suppress) what an
-#     unloaded library still held. Eleven long tests are left out of this pass: each repeats, at a
+#     unloaded library still held. Twelve long tests are left out of this pass: each repeats, at a
 #     size ASan makes take minutes, code paths other tests run, or (the install check) builds
 #     a downstream project that sanitizers add nothing to (docs/reliability.md).
 #  2. the fuzz targets (ctest label `fuzz`), a fixed number of runs from fixed seeds each.
@@ -28,7 +28,7 @@ fi
 long='^(ExampleData\.IsWhatThePhantomProducesForItsRecordedOptions|FitCommand\.TwiceGivesByteIdenticalOutputs'
 long+='|Interrupt\.KilledFitLeavesNoPartialFiles|BuildModel\.DenseStackGivesAClosedAccurateWellShapedModel'
 long+='|SegmentCommand\.AnApicalWallIsNotTheTailOfTheCavityEdge|SegmentCommand\.ASeedOrClickedPointsAreNeverWorseThanAutomatic'
-long+='|SegmentCommand\.ExpertContoursAreKeptAtTheirFrameAndCarriedToEndSystole'
+long+='|SegmentCommand\.ExpertContoursAreKeptAtTheirFrameAndCarriedToEndSystole|SegmentCommand\.ExpertLongAxisAndApicalEpicardiumOnlyContoursAreKept'
 long+='|SegmentCommand\.SlicesOnTheWrongStructureAreNamedUnsure|FitCommand\.UnsureSlicesAreLeftOutOfTheFitAndNamed'
 long+='|SegmentationAccuracy\.PhantomStudyMeetsTheAcceptanceBounds|Install\.DownstreamFindPackage)$'
 cd build-asan

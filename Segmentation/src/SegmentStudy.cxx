@@ -6,12 +6,14 @@
 #include "tagmesh/segmentation/LVCentre.h"
 #include "tagmesh/segmentation/LongAxisBoundary.h"
 #include "tagmesh/segmentation/MarkerTracking.h"
+#include "tagmesh/segmentation/MitralAnnulus.h"
 #include "tagmesh/segmentation/TagSuppression.h"
 #include "tagmesh/segmentation/Median.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 namespace tagmesh {
 namespace {
@@ -66,8 +68,8 @@ std::vector<int> frameOrder(int ed, int n)
   return order;
 }
 
-// A user's contours of one short-axis slice, per frame drawn (pixels of the slice): each is
-// kept as drawn at its frame, and the frames between are propagated from them.
+// A user's contours of one slice, per frame drawn (pixels of the slice): each is kept as
+// drawn at its frame, and the frames between are propagated from them.
 std::map<int, ShortAxisBoundary> givenBoundaries(const std::vector<ContourPoint>& given, const StudyImage& slice)
 {
   const SliceGeometry& g = slice.image.geometry;
@@ -94,10 +96,11 @@ std::map<int, ShortAxisBoundary> givenBoundaries(const std::vector<ContourPoint>
       throw Error("initial contours: label '" + p.label + "' of " + slice.name + " is neither endo nor epi");
   }
   for (auto& [frame, b] : out) {
-    if (b.endo.points.size() < 3 || b.epi.points.size() < 3)
+    // An apical slice without a cavity has its epicardium drawn alone.
+    if (b.epi.points.size() < 3 || (!b.endo.points.empty() && b.endo.points.size() < 3))
       throw Error("initial contours: " + slice.name + " frame " + std::to_string(frame) +
-                  " needs an endo and an epi contour of at least 3 points each");
-    b.centre = contourCentroid(b.endo);
+                  " needs an epi contour of at least 3 points, and an endo contour of at least 3 or none");
+    b.centre = contourCentroid(b.endo.points.empty() ? b.epi : b.endo);
   }
   return out;
 }
@@ -150,6 +153,48 @@ void keepBetweenLVSlices(std::vector<const char*>& reasons, const std::vector<st
   for (std::size_t k = showing.front() + 1; k < showing.back(); ++k)
     if (reasons[order[k]] == kAboveBase || reasons[order[k]] == kBeyondApex)
       reasons[order[k]] = nullptr;
+}
+
+// SA slice frames that the long-axis views' annulus lies more than half a slice thickness
+// beyond are above the base: their contours are taken back (not between two LV slices, not
+// drawn by the user). On 24 systolic frames of a basal slice over AV-groove fat the annulus
+// lay 6-15 mm beyond the plane, and 0-9 mm short of it where the slice showed the LV. Only
+// when the long-axis curves reach above every SA slice kept at end-diastole (by a quarter
+// thickness): curves that stop short of the base (a small heart's thick systolic wall ended
+// them 8 mm short at end-diastole, 21 mm at end-systole) would take good frames out.
+void leaveOutAboveAnnulus(const Study& study, const std::vector<std::size_t>& sa, int ed,
+                          const std::vector<std::size_t>& stackOrder,
+                          const std::vector<std::map<int, ShortAxisBoundary>>& given,
+                          const std::vector<AnnulusFrame>& annulus, std::vector<std::vector<bool>>& keep,
+                          StudySegmentation& out)
+{
+  const int frames = static_cast<int>(annulus.size());
+  std::vector<std::vector<double>> depth;
+  for (std::size_t i : sa)
+    depth.push_back(annulusDepthBelowPlane(study.slices[i].image.geometry, annulus));
+  for (std::size_t i = 0; i < sa.size(); ++i)
+    if (keep[i][ed] && !(depth[i][ed] <= -0.25 * study.slices[sa[i]].image.geometry.thickness))
+      return;
+  std::set<std::pair<std::string, int>> dropped;
+  for (int f = 0; f < frames; ++f) {
+    std::vector<const char*> reasons(sa.size(), nullptr);
+    for (std::size_t i = 0; i < sa.size(); ++i)
+      if (!keep[i][f])
+        reasons[i] = kNoSeed; // any reason: not a slice that shows the LV
+      else if (!given[i].count(f) && depth[i][f] > 0.5 * study.slices[sa[i]].image.geometry.thickness)
+        reasons[i] = kAboveBase;
+    keepBetweenLVSlices(reasons, stackOrder);
+    for (std::size_t i = 0; i < sa.size(); ++i)
+      if (keep[i][f] && reasons[i] == kAboveBase) {
+        keep[i][f] = false;
+        ++out.slices[sa[i]].leftOut[kAboveBase];
+        --out.slices[sa[i]].framesWithContours;
+        dropped.insert({study.slices[sa[i]].name, f});
+      }
+  }
+  out.contours.erase(std::remove_if(out.contours.begin(), out.contours.end(),
+                                    [&](const ContourPoint& c) { return dropped.count({c.slice, c.frame}) > 0; }),
+                     out.contours.end());
 }
 
 // " (SA01: reason; ...)": why each slice was left out, for the one-line error.
@@ -228,8 +273,10 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
                        [&](const StudyImage& sl) { return sl.name == name && sl.role == SliceRole::SA; });
   };
   for (const ContourPoint& p : o.initialContours)
-    if (!isShortAxis(p.slice))
-      throw Error("initial contours: the study has no short-axis slice named '" + p.slice + "'");
+    if (!isShortAxis(p.slice) && !std::any_of(study.slices.begin(), study.slices.end(), [&](const StudyImage& sl) {
+          return sl.name == p.slice && sl.role == SliceRole::LA;
+        }))
+      throw Error("initial contours: the study has no short- or long-axis slice named '" + p.slice + "'");
   for (const SlicePoint& p : o.points)
     if (!isShortAxis(p.slice))
       throw Error("points: the study has no short-axis slice named '" + p.slice + "'");
@@ -369,16 +416,11 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       ++out.slices[sa[i]].framesWithContours;
     }
   }
-  std::vector<SliceContoursOverCycle> overCycle;
-  for (std::size_t i = 0; i < sa.size(); ++i)
-    overCycle.push_back({study.slices[sa[i]].image.geometry, bounds[i], keep[i]});
-  const std::vector<SliceConfidence> confidence = shortAxisConfidence(overCycle, ed);
-  for (std::size_t i = 0; i < sa.size(); ++i)
-    out.slices[sa[i]].confidence = confidence[i];
   // Long-axis slices: rays from the LV axis of the same frame's short-axis contours. Their
   // boundaries join the short-axis ones (after them) for the marker step.
   std::vector<std::size_t> analysed = sa;
   const std::size_t saCount = sa.size();
+  std::vector<AnnulusFrame> annulus(frames);
   for (std::size_t s = 0; s < S; ++s) {
     if (study.slices[s].role != SliceRole::LA)
       continue;
@@ -388,6 +430,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     paused.emplace_back(frames, false);
     const StudyImage& sl = study.slices[s];
     const SliceGeometry& g = sl.image.geometry;
+    std::map<int, ShortAxisBoundary> drawn = givenBoundaries(o.initialContours, sl);
     std::optional<ShortAxisBoundary> previous;
     for (int f : frameOrder(study.endDiastolicFrame, frames)) {
       std::vector<Eigen::Vector3d> c;
@@ -402,6 +445,21 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
           saNormal = gi.normal();
         }
       const std::optional<LVAxis> lvAxis = lvAxisFromShortAxis(c, area, saNormal);
+      if (const auto d = drawn.find(f); d != drawn.end()) { // kept as drawn, the next frame's start
+        ShortAxisBoundary& b = d->second;
+        b.endo.closed = b.epi.closed = false;
+        if (lvAxis && !b.endo.empty())
+          annulus[f] = {{g.toPatient(b.endo.points.front().x(), b.endo.points.front().y()),
+                         g.toPatient(b.endo.points.back().x(), b.endo.points.back().y())},
+                        lvAxis->towardsApex};
+        previous = b;
+        bounds.back()[f] = b;
+        keep.back()[f] = true;
+        appendContour(out.contours, sl, f, "endo", b.endo);
+        appendContour(out.contours, sl, f, "epi", b.epi);
+        ++out.slices[s].framesWithContours;
+        continue;
+      }
       if (!lvAxis) {
         ++out.slices[s].leftOut["no short-axis contour gives the LV axis"];
         previous.reset();
@@ -442,11 +500,21 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       previous = b;
       bounds.back()[f] = b;
       keep.back()[f] = true;
+      annulus[f].towardsApex = axis;
+      for (const Eigen::Vector2d& end : {b.endo.points.front(), b.endo.points.back()})
+        annulus[f].points.push_back(g.toPatient(end.x(), end.y()));
       appendContour(out.contours, sl, f, "endo", b.endo);
       appendContour(out.contours, sl, f, "epi", b.epi);
       ++out.slices[s].framesWithContours;
     }
   }
+  leaveOutAboveAnnulus(study, sa, ed, stackOrder, given, annulus, keep, out);
+  std::vector<SliceContoursOverCycle> overCycle;
+  for (std::size_t i = 0; i < sa.size(); ++i)
+    overCycle.push_back({study.slices[sa[i]].image.geometry, bounds[i], keep[i]});
+  const std::vector<SliceConfidence> confidence = shortAxisConfidence(overCycle, ed);
+  for (std::size_t i = 0; i < sa.size(); ++i)
+    out.slices[sa[i]].confidence = confidence[i];
   if (out.contours.empty())
     throw Error(study.source.string() + ": no slice shows the LV" + leftOutSummary(out.slices));
   // Markers: found at end-diastole (tags straight as applied), then tracked.

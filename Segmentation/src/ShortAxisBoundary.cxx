@@ -152,6 +152,29 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
       if (t.norm() > 0)
         across[k] = std::max(0.3, std::abs(dirs[k].x() * t.y() - dirs[k].y() * t.x()) / t.norm());
     }
+  // Where each ray enters the wall (past the endocardial edge), and what is brighter than
+  // wall: half way from the wall just beyond the endocardium (past the edge's tail, over
+  // the least wall thickness) to the blood threshold, and at least three of that wall's
+  // median deviations above it. Fat is tagged at end-diastole and thin layers are partial-
+  // volumed, both under the blood threshold; half way to the blood level itself lost most of
+  // what the rule gains on realism phantoms.
+  std::vector<int> inWall(K);
+  std::vector<double> nearWall;
+  const int edgeTail = static_cast<int>(1.0 / dr); // the endocardial edge still falls a pixel on
+  for (int k = 0; k < K; ++k) {
+    inWall[k] = hasPool ? endoPath[k] : 0;
+    while (inWall[k] < last[k] && I[k][inWall[k]] >= out.threshold)
+      ++inWall[k];
+    for (int n = inWall[k] + edgeTail; n < std::min(last[k] + 1, inWall[k] + edgeTail + tMin); ++n)
+      nearWall.push_back(I[k][n]);
+  }
+  const double wallNearEndo = nearWall.empty() ? out.threshold : median(nearWall);
+  std::vector<double> spread;
+  for (double x : nearWall)
+    spread.push_back(std::abs(x - wallNearEndo));
+  const double brightCut = wallNearEndo < out.threshold
+                               ? std::max(0.5 * (wallNearEndo + out.threshold), wallNearEndo + 3 * median(spread))
+                               : out.threshold;
   // Two passes: the second pulls each ray's thickness towards the first pass's median
   // thickness (myocardium is about as thick all round), against weak edges of neighbours.
   std::vector<int> wall;
@@ -166,12 +189,28 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
       int tailEnd = n0 + 1;
       while (hasPool && tailEnd + 1 <= last[k] && std::abs(G[k][tailEnd + 1]) <= std::abs(G[k][tailEnd]))
         ++tailEnd;
+      // Bright samples (fat, RV blood) once the ray is in the wall: the epicardium is the
+      // first edge out of the myocardium, not the stronger outer edge of a fat layer beyond.
+      // A layer is a run of bright samples; each run costs its length beyond the edge's
+      // own rise (noise and tag residue in the wall make short runs only).
+      std::vector<double> layerBefore(last[k] + 2, 0.0); // px of layer before sample n
+      double closed = 0;
+      int run = 0;
+      for (int n = inWall[k]; n <= last[k]; ++n) {
+        if (I[k][n] >= brightCut) {
+          ++run;
+        } else {
+          closed += std::max(0.0, run * dr - o.brightWidthPx);
+          run = 0;
+        }
+        layerBefore[n + 1] = closed + std::max(0.0, run * dr - o.brightWidthPx);
+      }
       for (int t = t0; t <= tMax && n0 + t <= last[k]; ++t) {
         const int n = n0 + t;
         if (prior > 0 && std::abs(n * dr - prior) > band)
           continue;
         const double g = std::abs(G[k][n]);
-        double c = -(n < tailEnd ? 0.25 * g : g) / gScale;
+        double c = -(n < tailEnd ? 0.25 * g : g) / gScale + layerBefore[n];
         if (typicalThickness > 0) {
           const double d = (t * across[k] - typicalThickness) / typicalThickness;
           c += o.thicknessWeight * d * d;

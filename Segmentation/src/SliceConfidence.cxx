@@ -150,7 +150,7 @@ std::vector<SliceConfidence> shortAxisConfidence(const std::vector<SliceContours
   // Against the other slices at end-diastole.
   std::vector<std::size_t> at;
   std::vector<Eigen::Vector3d> centre;
-  std::vector<double> wallMm, epiArea;
+  std::vector<double> wallMm, epiArea, cavityArea; // cavity 0: none (apex)
   for (std::size_t i = 0; i < slices.size(); ++i) {
     const SliceContoursOverCycle& s = slices[i];
     if (ed >= static_cast<int>(s.frames.size()) || !s.kept[ed] || s.frames[ed].epi.empty())
@@ -161,6 +161,7 @@ std::vector<SliceConfidence> shortAxisConfidence(const std::vector<SliceContours
     centre.push_back(s.geometry.toPatient(c.x(), c.y()));
     wallMm.push_back(median(rayThickness(b)) * std::sqrt(s.geometry.columnSpacing * s.geometry.rowSpacing));
     epiArea.push_back(areaMm2(b.epi, s.geometry));
+    cavityArea.push_back(b.endo.empty() ? 0.0 : areaMm2(b.endo, s.geometry));
   }
   if (at.size() < 3)
     return out;
@@ -168,14 +169,18 @@ std::vector<SliceConfidence> shortAxisConfidence(const std::vector<SliceContours
     std::vector<Eigen::Vector3d> others;
     std::vector<double> otherWalls;
     std::vector<std::pair<double, double>> byDistance; // (distance, |log epicardial area ratio|)
+    std::vector<std::pair<double, double>> cavities;   // (distance, log cavity area ratio)
     for (std::size_t m = 0; m < at.size(); ++m)
       if (m != k) {
+        const double d = (centre[m] - centre[k]).norm();
         others.push_back(centre[m]);
         otherWalls.push_back(wallMm[m]);
-        byDistance.emplace_back((centre[m] - centre[k]).norm(),
-                                std::abs(std::log(std::max(1e-9, epiArea[k]) / std::max(1e-9, epiArea[m]))));
+        byDistance.emplace_back(d, std::abs(std::log(std::max(1e-9, epiArea[k]) / std::max(1e-9, epiArea[m]))));
+        if (cavityArea[k] > 0 && cavityArea[m] > 0)
+          cavities.emplace_back(d, std::log(cavityArea[k] / cavityArea[m]));
       }
     std::sort(byDistance.begin(), byDistance.end());
+    std::sort(cavities.begin(), cavities.end());
     SliceConfidence& c = out[at[k]];
     // Breath-hold misregistration moves slices up to about 5 mm off the line.
     c.centreLine = confidenceRamp(lineDistance(others, centre[k]), 15.0, 7.0);
@@ -184,6 +189,12 @@ std::vector<SliceConfidence> shortAxisConfidence(const std::vector<SliceContours
     const double area = std::min(byDistance[0].second, byDistance[1].second);
     c.neighbours = std::min(confidenceRamp(wall, std::log(3.0), std::log(1.6)),
                             confidenceRamp(area, std::log(4.0), std::log(2.0)));
+    // A cavity larger than both nearest slices' (the cavity narrows towards the apex, and
+    // from slice to slice by well under half): tagged myocardium taken for blood. An apical
+    // slice of a small heart whose cavity took in the whole wall had 6 and 24 times theirs.
+    if (cavities.size() >= 2)
+      c.neighbours = std::min(c.neighbours, confidenceRamp(std::min(cavities[0].second, cavities[1].second),
+                                                           std::log(3.0), std::log(1.8)));
   }
   return out;
 }

@@ -1,7 +1,11 @@
-// The LV axis the long-axis slices are searched along, on cases whose answer is known.
+// The LV axis the long-axis slices are searched along, and the mitral annulus they give, on
+// cases whose answer is known.
 #include "tagmesh/segmentation/LVAxis.h"
+#include "tagmesh/segmentation/MitralAnnulus.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 using namespace tagmesh;
 
@@ -33,4 +37,39 @@ TEST(LVAxis, OneSliceTakesItsNormalTowardsThePatientsLeftFrontAndFeet)
     EXPECT_EQ(axis->point, c);
   }
   EXPECT_FALSE(lvAxisFromShortAxis({}, {}, apexward));
+}
+
+TEST(MitralAnnulus, DepthBeyondThePlaneAlongTheApexSideOfItsNormalWithOneStrayFrameOutvoted)
+{
+  SliceGeometry sa;
+  sa.columns = sa.rows = 101;
+  sa.origin = {-50, -50, 10}; // centre (0, 0, 10), normal +z
+  const Eigen::Vector3d apexward = -Eigen::Vector3d::UnitZ();
+  // The annulus descends from 2 mm above the plane to 8 mm beyond it and back over 8 frames;
+  // frame 3's view put one end 30 mm off (a stray cut), frame 6 has no long-axis view.
+  const std::vector<double> truth = {-2, 0, 4, 8, 8, 4, 0, -2};
+  std::vector<AnnulusFrame> annulus(truth.size());
+  for (std::size_t f = 0; f < truth.size(); ++f) {
+    annulus[f].towardsApex = apexward;
+    for (double y : {-20.0, 20.0})
+      annulus[f].points.push_back({30, y, 10 - truth[f]});
+  }
+  annulus[3].points[0].z() -= 60; // mean depth 8 + 30
+  annulus[6].points.clear();
+  for (const double sign : {1.0, -1.0}) { // either way the scanner wrote the normal
+    SliceGeometry g = sa;
+    g.columnDirection *= sign;
+    if (sign < 0)
+      g.origin = {-50, 50, 10};
+    ASSERT_LT((g.center() - Eigen::Vector3d(0, 0, 10)).norm(), 1e-9);
+    const std::vector<double> d = annulusDepthBelowPlane(g, annulus);
+    ASSERT_EQ(d.size(), truth.size());
+    EXPECT_NEAR(d[0], -2, 1e-9);  // median of -2 (7), -2 and 0
+    EXPECT_NEAR(d[2], 4, 1e-9);   // median of 0, 4 and the stray 38
+    EXPECT_NEAR(d[3], 8, 1e-9);   // the stray frame itself: median of 4, 38, 8
+    EXPECT_NEAR(d[4], 8, 1e-9);
+    EXPECT_NEAR(d[5], 6, 1e-9);   // frame 6 missing: the median of 8 and 4
+    EXPECT_TRUE(std::isnan(d[6]));
+    EXPECT_NEAR(d[7], -2, 1e-9);  // neighbours -2 (0) and frame 6 missing: median of -2, -2
+  }
 }

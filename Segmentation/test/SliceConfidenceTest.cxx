@@ -1,7 +1,7 @@
 // Slice confidence on stacks whose faults are known: ring contours on a straight stack are
 // sure; one fault at a time (a low-contrast wall, a crescent cavity, a slice off the others'
-// line, a wall three times too thick, an epicardium that jumps between frames) brings down
-// its own term and no other.
+// line, a wall three times too thick, a cavity three times the neighbours', an epicardium
+// that jumps between frames) brings down its own term and no other.
 #include "tagmesh/segmentation/SliceConfidence.h"
 
 #include <gtest/gtest.h>
@@ -92,6 +92,13 @@ TEST(SliceConfidence, EachFaultLowersItsOwnTerm)
          }
        }},
       {"neighbours", [](SliceContoursOverCycle& s) { for (auto& b : s.frames) b.epi = circle(b.centre, 20 + 3 * 8); }},
+      {"neighbours", // the cavity took in a wall as thick as the others': 3.2 times their cavity
+       [](SliceContoursOverCycle& s) {
+         for (auto& b : s.frames) {
+           b.endo = circle(b.centre, 36);
+           b.epi = circle(b.centre, 44); // its area alone (2.5 times) would leave it sure (0.70)
+         }
+       }},
       {"temporal", [](SliceContoursOverCycle& s) { s.frames[3].epi = circle(s.frames[3].centre, 40); }},
   };
   for (const Case& c : cases) {

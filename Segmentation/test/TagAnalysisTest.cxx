@@ -174,6 +174,38 @@ TEST(ShortAxisBoundary, FindsTheWallOfAnAnalyticRing)
   EXPECT_THROW(shortAxisBoundary(img, {-5, 48}, 1.0), Error);
 }
 
+TEST(ShortAxisBoundary, EpicardiumIsTheWallsEdgeNotTheOuterEdgeOfFatBeyondIt)
+{
+  // Blood r < 15, wall to 22, over half the circumference a fat layer to 27 (brighter than
+  // the wall, tagged at end-diastole: under the blood threshold, 500; later its tags fade,
+  // 750), then lung. The fat's outer edge is the strongest edge on those rays; the
+  // epicardium is still at r = 22 all round. Blurred as the de-tagging leaves edges.
+  for (float fat : {500.f, 750.f}) {
+    auto step = [](double x) { return 0.5 * std::erfc(-x / M_SQRT2); }; // 0 to 1 over about 2 px
+    FloatImage img(100, 100);
+    for (int v = 0; v < 100; ++v)
+      for (int u = 0; u < 100; ++u) {
+        const double r = std::hypot(u - 50.3, v - 49.6);
+        const double beyondWall = v > 49.6 ? fat + (40 - fat) * step(r - 27) : 40;
+        img.at(u, v) = static_cast<float>(750 - 500 * step(r - 15) + (beyondWall - 250) * step(r - 22));
+      }
+    const ShortAxisBoundary b = shortAxisBoundary(img, {51, 49}, 1.4);
+    ASSERT_FALSE(b.endo.empty());
+    for (const auto& p : b.epi.points)
+      EXPECT_NEAR(std::hypot(p.x() - 50.3, p.y() - 49.6), 22.0, 1.0) << "fat " << fat << " at (" << p.x() << ", " << p.y() << ")";
+    ShortAxisBoundaryOptions free; // bright layers crossed at no cost: the fat's outer edge
+    free.brightWidthPx = 1e9;
+    double fatSide = 0;
+    int n = 0;
+    for (const auto& p : shortAxisBoundary(img, {51, 49}, 1.4, free).epi.points)
+      if (p.y() > 55) {
+        fatSide += std::hypot(p.x() - 50.3, p.y() - 49.6);
+        ++n;
+      }
+    EXPECT_GT(fatSide / std::max(1, n), 25.0) << "fat " << fat;
+  }
+}
+
 TEST(ShortAxisBoundary, EndocardiumOfABlurredPoolIsUnbiased)
 {
   // Pool r < 15 whose edge is blurred (sigma 1.5 px, as de-tagging leaves it), wall to r = 22,

@@ -6,6 +6,9 @@
 //
 //   TagMeshRobustnessSweep [--tagmesh EXE] [--work DIR] [--runs N] [--from K] [--only K]
 //                          [--quick] [--jobs J] [--timeout S] [--sweep-seed S] [--keep]
+//                          [--no-given-contours]
+// Each variant is also segmented with the truth's end-diastolic contours given as an expert's
+// (--init-contours; not with --quick or --no-given-contours).
 #include "ChildProcess.h"
 #include "SweepScores.h"
 #include "SweepVariant.h"
@@ -33,6 +36,7 @@ struct Settings {
   double timeout = 600;
   std::uint64_t sweepSeed = 17;
   bool quick = false, keep = false;
+  bool givenContours = true; ///< also segment with the truth's ED contours given (not with --quick)
 };
 
 enum class Outcome { Ok, Refused, Fault, Skipped };
@@ -50,11 +54,20 @@ struct SliceRow {
 
 struct VariantResult {
   Variant variant;
-  StageResult phantom, segment, fit;
+  StageResult phantom, segment, fit, given;
   SegmentationScores scores;
+  /// With the truth's ED contours given: the ES frame's smallest SA Dice, and how far (mm)
+  /// the given contours moved at their frame.
+  double givenEsDice = NAN, givenMovedMm = NAN;
   std::vector<SliceRow> slices; ///< SA slices the truth has: Dice and the segmentation's confidence
   double fitMeanMm = NAN, fitQualityMin = NAN;
 };
+
+bool faulted(const VariantResult& v)
+{
+  return v.phantom.outcome == Outcome::Fault || v.segment.outcome == Outcome::Fault ||
+         v.fit.outcome == Outcome::Fault || v.given.outcome == Outcome::Fault;
+}
 
 StageResult runStage(const Settings& s, std::vector<std::string> args, const fs::path& log)
 {
@@ -110,6 +123,30 @@ std::vector<SliceRow> sliceRows(const fs::path& segmentationJson, const Segmenta
   return rows;
 }
 
+// Semi-automatic use: the truth's end-diastolic SA contours given as an expert's.
+void runGivenContours(const Settings& s, const fs::path& dir, VariantResult& v)
+{
+  const auto truth = readContours(dir / "study/truth/contours.csv");
+  std::vector<ContourPoint> drawn;
+  for (const ContourPoint& c : truth)
+    if (c.frame == 0 && c.slice.rfind("SA", 0) == 0)
+      drawn.push_back(c);
+  writeContours(drawn, dir / "drawn.csv");
+  const fs::path out = dir / "given";
+  v.given = runStage(s,
+                     {"segment", (dir / "study").string(), "--no-markers", "--no-pictures", "--init-contours",
+                      (dir / "drawn.csv").string(), "-o", out.string()},
+                     dir / "given");
+  if (v.given.outcome != Outcome::Ok)
+    return;
+  const auto ours = readContours(out / "contours.csv");
+  std::ifstream in(out / "segmentation.json");
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (!j.is_discarded())
+    v.givenEsDice = minSaDiceAt(ours, truth, j.value("end_systolic_frame", -1));
+  v.givenMovedMm = largestMove(drawn, ours);
+}
+
 VariantResult runVariant(const Settings& s, const Variant& variant)
 {
   VariantResult v;
@@ -131,6 +168,8 @@ VariantResult runVariant(const Settings& s, const Variant& variant)
                                  readMarkers(seg / "markers.csv"), readMarkers(study / "truth/markers.csv"),
                                  3.0 / px);
     v.slices = sliceRows(seg / "segmentation.json", v.scores);
+    if (s.givenContours && !s.quick)
+      runGivenContours(s, dir, v);
     v.fit = runStage(s,
                      {"fit", "--contours", (seg / "contours.csv").string(), "--truth",
                       (study / "truth/surface_f00.vtp").string(), "-o", fit.string(), "--no-fem"},
@@ -138,8 +177,7 @@ VariantResult runVariant(const Settings& s, const Variant& variant)
     if (v.fit.outcome == Outcome::Ok)
       scoreFit(fit / "summary.json", v);
   }
-  if (!s.keep && v.phantom.outcome != Outcome::Fault && v.segment.outcome != Outcome::Fault &&
-      v.fit.outcome != Outcome::Fault)
+  if (!s.keep && !faulted(v))
     fs::remove_all(dir);
   return v;
 }
@@ -155,21 +193,16 @@ const char* word(Outcome o)
   return "?";
 }
 
-bool faulted(const VariantResult& v)
-{
-  return v.phantom.outcome == Outcome::Fault || v.segment.outcome == Outcome::Fault ||
-         v.fit.outcome == Outcome::Fault;
-}
-
 void printRow(const VariantResult& v)
 {
   const SegmentationScores& c = v.scores;
-  std::printf("%3d %-16s %-7s %-7s %-7s dice %.3f miss %d/%d rec %.3f prec %.3f err %.2f sw %d fit %.3f q %.3f  "
-              "%5.1f s | %s\n",
+  std::printf("%3d %-16s %-7s %-7s %-7s dice %.3f la %.2f miss %d/%d rec %.3f prec %.3f err %.2f sw %d fit %.3f "
+              "q %.3f given %.3f  %5.1f s | %s\n",
               v.variant.index, v.variant.group().c_str(), word(v.phantom.outcome), word(v.segment.outcome),
-              word(v.fit.outcome), c.minSaDice, c.saMissing, c.laMissing, c.recall(), c.precision(), c.medianErrorPx,
-              c.identitySwitches, v.fitMeanMm, v.fitQualityMin, v.segment.seconds, v.variant.describe().c_str());
-  for (const StageResult* st : {&v.phantom, &v.segment, &v.fit})
+              word(v.fit.outcome), c.minSaDice, c.laDistancePx, c.saMissing, c.laMissing, c.recall(), c.precision(),
+              c.medianErrorPx, c.identitySwitches, v.fitMeanMm, v.fitQualityMin, v.givenEsDice, v.segment.seconds,
+              v.variant.describe().c_str());
+  for (const StageResult* st : {&v.phantom, &v.segment, &v.fit, &v.given})
     if (!st->message.empty())
       std::printf("      %s: %s\n", word(st->outcome), st->message.c_str());
   std::fflush(stdout);
@@ -196,6 +229,15 @@ double minOf(const std::vector<double>& x)
   return m;
 }
 
+double maxOf(const std::vector<double>& x)
+{
+  double m = NAN;
+  for (double a : x)
+    if (!std::isnan(a))
+      m = std::isnan(m) ? a : std::max(m, a);
+  return m;
+}
+
 void printGroups(const std::vector<VariantResult>& all)
 {
   std::map<std::string, std::vector<const VariantResult*>> groups;
@@ -205,10 +247,11 @@ void printGroups(const std::vector<VariantResult>& all)
   }
   std::printf("\n| group | runs | faults | refused (phantom/segment/fit) | SA Dice min / median | marker recall "
               "min / median | precision min / median | median error px (max) | identity switches | fit mean mm "
-              "(median) |\n|---|---|---|---|---|---|---|---|---|---|\n");
+              "(median) | LA distance px median (max) | ED given: ES Dice min, moved mm max |"
+              "\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& [name, vs] : groups) {
     int faults = 0, refP = 0, refS = 0, refF = 0, switches = 0;
-    std::vector<double> dice, rec, prec, err, fitMm;
+    std::vector<double> dice, rec, prec, err, fitMm, la, givenDice, moved;
     for (const VariantResult* v : vs) {
       faults += faulted(*v);
       refP += v->phantom.outcome == Outcome::Refused;
@@ -222,14 +265,15 @@ void printGroups(const std::vector<VariantResult>& all)
       err.push_back(v->scores.medianErrorPx);
       switches += v->scores.identitySwitches;
       fitMm.push_back(v->fitMeanMm);
+      la.push_back(v->scores.laDistancePx);
+      givenDice.push_back(v->givenEsDice);
+      moved.push_back(v->givenMovedMm);
     }
-    double maxErr = NAN;
-    for (double e : err)
-      if (!std::isnan(e))
-        maxErr = std::isnan(maxErr) ? e : std::max(maxErr, e);
-    std::printf("| %s | %zu | %d | %d/%d/%d | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %.2f (%.2f) | %d | %.3f |\n",
+    std::printf("| %s | %zu | %d | %d/%d/%d | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %.2f (%.2f) | %d | %.3f "
+                "| %.2f (%.2f) | %.3f, %.4f |\n",
                 name.c_str(), vs.size(), faults, refP, refS, refF, minOf(dice), medianOf(dice), minOf(rec),
-                medianOf(rec), minOf(prec), medianOf(prec), medianOf(err), maxErr, switches, medianOf(fitMm));
+                medianOf(rec), minOf(prec), medianOf(prec), medianOf(err), maxOf(err), switches, medianOf(fitMm),
+                medianOf(la), maxOf(la), minOf(givenDice), maxOf(moved));
   }
 }
 
@@ -280,10 +324,11 @@ void writeCsv(const fs::path& path, const std::vector<VariantResult>& all)
 {
   std::ofstream o(path);
   o << "index,group,phantom,segment,fit,min_sa_dice,sa_missing,la_missing,recall,precision,median_error_px,"
-       "identity_switches,fit_mean_mm,fit_quality_min,segment_seconds,reason,options\n";
+       "identity_switches,fit_mean_mm,fit_quality_min,segment_seconds,la_distance_px,given_es_dice,given_moved_mm,"
+       "reason,options\n";
   for (const auto& v : all) {
     std::string reason;
-    for (const StageResult* st : {&v.phantom, &v.segment, &v.fit})
+    for (const StageResult* st : {&v.phantom, &v.segment, &v.fit, &v.given})
       if (!st->message.empty())
         reason = st->message;
     for (char& ch : reason)
@@ -293,7 +338,8 @@ void writeCsv(const fs::path& path, const std::vector<VariantResult>& all)
       << word(v.segment.outcome) << ',' << word(v.fit.outcome) << ',' << v.scores.minSaDice << ','
       << v.scores.saMissing << ',' << v.scores.laMissing << ',' << v.scores.recall() << ',' << v.scores.precision()
       << ',' << v.scores.medianErrorPx << ',' << v.scores.identitySwitches << ',' << v.fitMeanMm << ','
-      << v.fitQualityMin << ',' << v.segment.seconds << ',' << reason << ',' << v.variant.describe() << '\n';
+      << v.fitQualityMin << ',' << v.segment.seconds << ',' << v.scores.laDistancePx << ',' << v.givenEsDice << ','
+      << v.givenMovedMm << ',' << reason << ',' << v.variant.describe() << '\n';
   }
 }
 
@@ -317,6 +363,7 @@ Settings parse(int argc, char** argv)
     else if (a == "--sweep-seed") s.sweepSeed = std::stoull(value());
     else if (a == "--quick") s.quick = true;
     else if (a == "--keep") s.keep = true;
+    else if (a == "--no-given-contours") s.givenContours = false;
     else throw std::runtime_error("unknown option " + a);
   }
   return s;

@@ -23,6 +23,30 @@ std::map<SliceFrame, std::vector<const MarkerPoint*>> bySliceFrame(const std::ve
 
 } // namespace
 
+double minSaDiceAt(const std::vector<ContourPoint>& result, const std::vector<ContourPoint>& truth, int frame)
+{
+  double m = NAN;
+  for (const ContourAgreement& a : compareContours(result, truth))
+    if (a.frame == frame && a.inReference && a.slice.rfind("SA", 0) == 0) {
+      const double d = a.inResult ? a.dice : 0.0;
+      m = std::isnan(m) ? d : std::min(m, d);
+    }
+  return m;
+}
+
+double largestMove(const std::vector<ContourPoint>& given, const std::vector<ContourPoint>& result)
+{
+  std::map<std::tuple<std::string, int, std::string, int>, Eigen::Vector3d> at;
+  for (const ContourPoint& c : result)
+    at[{c.slice, c.frame, c.label, c.index}] = c.x;
+  double m = 0;
+  for (const ContourPoint& c : given) {
+    const auto it = at.find({c.slice, c.frame, c.label, c.index});
+    m = std::max(m, it == at.end() ? INFINITY : (it->second - c.x).norm());
+  }
+  return m;
+}
+
 double SegmentationScores::recall() const { return truthMarkers ? double(matchedMarkers) / truthMarkers : NAN; }
 double SegmentationScores::precision() const { return resultMarkers ? double(matchedMarkers) / resultMarkers : NAN; }
 
@@ -34,10 +58,13 @@ SegmentationScores scoreSegmentation(const std::vector<ContourPoint>& resultCont
   SegmentationScores s;
   s.minSaDice = NAN;
   std::map<std::string, std::vector<double>> perSlice;
+  std::vector<double> la;
   for (const ContourAgreement& a : compareContours(resultContours, truthContours)) {
     if (!a.inReference)
       continue;
     const bool sa = a.slice.rfind("SA", 0) == 0;
+    if (!sa && a.inResult)
+      la.push_back(std::max(a.endoDistance, a.epiDistance));
     if (sa)
       perSlice[a.slice].push_back(a.inResult ? a.dice : 0.0);
     if (!a.inResult) {
@@ -46,6 +73,11 @@ SegmentationScores scoreSegmentation(const std::vector<ContourPoint>& resultCont
       ++s.saCompared;
       s.minSaDice = std::isnan(s.minSaDice) ? a.dice : std::min(s.minSaDice, a.dice);
     }
+  }
+  s.laDistancePx = NAN;
+  if (!la.empty()) {
+    std::nth_element(la.begin(), la.begin() + la.size() / 2, la.end());
+    s.laDistancePx = la[la.size() / 2];
   }
   for (auto& [slice, d] : perSlice) {
     std::sort(d.begin(), d.end());

@@ -298,12 +298,13 @@ TEST(FitCommand, TwiceGivesByteIdenticalOutputs)
 
 TEST(FitCommand, UnsureSlicesAreLeftOutOfTheFitAndNamed)
 {
-  // A small heart with every realism option, whose basal slice SA01 the segmentation is
-  // unsure of (its epicardium jumps between frames; Dice 0.78-0.91): the fit leaves it out,
-  // says so in summary.json and the report, and pairs no landmark on it; with
-  // --use-unsure-slices it is fitted, and marked used.
+  // A small heart with every realism option, whose apical slice SA07 the segmentation is
+  // unsure of (its epicardial area jumps between frames): the fit leaves it out, says so in
+  // summary.json and the report, and pairs no landmark on it; with --use-unsure-slices it
+  // is fitted, and marked used. (Seed 31's basal slice, unsure at Dice 0.78-0.91 before the
+  // epicardium stopped crossing fat, is now sure at 0.91-0.98.)
   const fs::path dir = test::tempDir("fit-unsure");
-  ASSERT_EQ(test::runTagmesh("phantom --realism high --seed 31 --frames 4 --matrix 160 --pixel-size 1.8 -o " +
+  ASSERT_EQ(test::runTagmesh("phantom --realism high --seed 39 --frames 4 --matrix 160 --pixel-size 1.8 -o " +
                              (dir / "study").string()).exitCode, 0);
   for (const bool use : {false, true}) {
     const fs::path out = dir / (use ? "with" : "without");
@@ -316,16 +317,16 @@ TEST(FitCommand, UnsureSlicesAreLeftOutOfTheFitAndNamed)
       named.push_back(u["name"]);
       EXPECT_EQ(u["used"].get<bool>(), use) << u.dump();
     }
-    EXPECT_EQ(named, (std::vector<std::string>{"SA01"}));
+    EXPECT_EQ(named, (std::vector<std::string>{"SA07"}));
     int onIt = 0;
     for (const LandmarkPair& p : readLandmarks(out / "landmarks.csv"))
-      onIt += p.slice == "SA01";
+      onIt += p.slice == "SA07";
     if (use)
       EXPECT_GT(onIt, 0);
     else
       EXPECT_EQ(onIt, 0);
     const std::string html = readText(out / "report.html");
     EXPECT_NE(html.find("unsure slices"), std::string::npos);
-    EXPECT_NE(html.find("SA01 frame 0 (ED) - unsure"), std::string::npos);
+    EXPECT_NE(html.find("SA07 frame 0 (ED) - unsure"), std::string::npos);
   }
 }

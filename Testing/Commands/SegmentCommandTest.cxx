@@ -231,6 +231,42 @@ TEST(SegmentCommand, ExpertContoursAreKeptAtTheirFrameAndCarriedToEndSystole)
   }
 }
 
+TEST(SegmentCommand, ExpertLongAxisAndApicalEpicardiumOnlyContoursAreKept)
+{
+  // An expert's end-diastolic contours of every slice, long-axis views included (open curves)
+  // and an apical slice drawn with its epicardium alone: all come back as drawn, and the
+  // long-axis views are propagated to every frame.
+  const fs::path dir = test::tempDir("segment-expert-la");
+  ASSERT_EQ(test::runTagmesh("phantom --seed 5 --sa-slices 4 --la-slices 2 --frames 6 --matrix 160 --pixel-size 1.6 -o " +
+                             (dir / "study").string()).exitCode, 0);
+  std::vector<ContourPoint> drawn;
+  for (const ContourPoint& c : readContours(dir / "study/truth/contours.csv"))
+    if (c.frame == 0 && !(c.slice == "SA04" && c.label == "endo"))
+      drawn.push_back(c);
+  writeContours(drawn, dir / "drawn.csv");
+  const auto r = test::runTagmesh("segment " + (dir / "study").string() + " --no-markers --no-pictures --init-contours " +
+                                  (dir / "drawn.csv").string() + " -o " + (dir / "out").string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::map<std::string, Eigen::Vector3d> ours;
+  std::set<std::pair<std::string, int>> laFrames;
+  for (const ContourPoint& c : readContours(dir / "out/contours.csv")) {
+    if (c.frame == 0)
+      ours[c.slice + " " + c.label + " " + std::to_string(c.index)] = c.x;
+    if (c.slice.rfind("LA", 0) == 0)
+      laFrames.insert({c.slice, c.frame});
+  }
+  int la = 0;
+  for (const ContourPoint& c : drawn) {
+    const auto it = ours.find(c.slice + " " + c.label + " " + std::to_string(c.index));
+    ASSERT_NE(it, ours.end()) << c.slice << " " << c.label << " " << c.index;
+    EXPECT_LE((it->second - c.x).norm(), 2e-4) << c.slice;
+    la += c.slice.rfind("LA", 0) == 0;
+  }
+  EXPECT_GT(la, 0);
+  EXPECT_EQ(ours.count("SA04 endo 0"), 0u);
+  EXPECT_EQ(laFrames.size(), 12u); // 2 views x 6 frames
+}
+
 namespace {
 
 // Each SA slice's median myocardium Dice over the frames the truth has (0 where we have none).

@@ -110,7 +110,7 @@ TEST(InitialContours, ContoursThatDoNotFitTheStudyAreRefused)
   auto wrongSlice = c;
   for (auto& p : wrongSlice)
     p.slice = "SA09";
-  expectRefusal(wrongSlice, "no short-axis slice named 'SA09'");
+  expectRefusal(wrongSlice, "no short- or long-axis slice named 'SA09'");
   auto offPlane = c;
   offPlane[5].x += 20.0 * study.slices[0].image.geometry.normal();
   expectRefusal(offPlane, "outside the slice");
@@ -121,4 +121,10 @@ TEST(InitialContours, ContoursThatDoNotFitTheStudyAreRefused)
   endoOnly.erase(std::remove_if(endoOnly.begin(), endoOnly.end(), [](const ContourPoint& p) { return p.label == "epi"; }),
                  endoOnly.end());
   expectRefusal(endoOnly, "at least 3 points");
+  auto shortEndo = c; // an endocardium of two points is neither a contour nor none (the apex)
+  int kept = 0;
+  shortEndo.erase(std::remove_if(shortEndo.begin(), shortEndo.end(),
+                                 [&](const ContourPoint& p) { return p.label == "endo" && kept++ >= 2; }),
+                  shortEndo.end());
+  expectRefusal(shortEndo, "at least 3 or none");
 }

@@ -1,7 +1,8 @@
 #pragma once
 // Endo- and epicardial contours of one short-axis slice frame by dynamic programming on rays
 // from the LV centre (the de-tagged image, pixel units). The endocardium is the bright-to-dark
-// edge around the blood pool, the epicardium the strongest edge of either sign beyond it, with
+// edge around the blood pool, the epicardium the strongest edge of either sign beyond it that
+// crosses no bright layer (fat, RV blood) on the way, with
 // the wall thickness kept smooth around the ventricle (shape coupling). When the previous
 // frame's contours are given, the search stays in a band around them (temporal consistency).
 #include "tagmesh/segmentation/Contour2D.h"
@@ -20,6 +21,10 @@ struct ShortAxisBoundaryOptions {
   double smoothingSigma = 1.0; ///< pixels, Gaussian before taking gradients
   double thicknessWeight = 2.0; ///< pull towards the median wall thickness (shape coupling)
   double edgeWidthPx = 1.0;    ///< endocardium: tissue within this of the threshold crossing is free
+  /// Epicardium: each run of samples brighter than the wall that a candidate lies beyond
+  /// (fat, RV blood) costs 1 per pixel (a full blood/tissue edge gains about 0.5) past this
+  /// length: the epicardial edge's own rise (at 1 px ExampleData's epicardium moved inwards).
+  double brightWidthPx = 1.5;
   double bandMm = 4.0;         ///< with a previous frame: search within this distance of it
   /// Over 0: the first epicardial pass is pulled towards this wall thickness too (the study's
   /// other slices), not only the second towards the first's.

@@ -14,7 +14,7 @@ struct SliceConfidence {
   double contrast = 1;   ///< blood against wall: (blood - wall) / blood, 0 at 0.1, 1 from 0.3
   double shape = 1;      ///< endocardial roundness and even wall thickness around the slice
   double centreLine = 1; ///< distance from the line through the other slices' cavity centres
-  double neighbours = 1; ///< wall thickness against the others, epicardial area against the nearest two
+  double neighbours = 1; ///< wall thickness against the others; epicardial area, and a cavity larger than both, against the nearest two
   double temporal = 1;   ///< epicardial area from frame to frame (the wall keeps its volume)
   double value() const;  ///< the smallest term
   const char* weakest() const; ///< the name of the smallest term

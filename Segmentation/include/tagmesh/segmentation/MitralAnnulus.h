@@ -1,0 +1,26 @@
+#pragma once
+// Where the base is, from the long-axis views: the ends of each view's endocardial contour sit
+// on the mitral annulus. A short-axis plane the annulus lies beyond (on the apex's side) at a
+// frame cuts above the base there (the atrium, the AV groove's fat): in systole the base
+// descends through the basal slices, and a bright mitral inflow ringed by fat looks like a
+// small LV to the short-axis search.
+#include "tagmesh/segmentation/SliceGeometry.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace tagmesh {
+
+struct AnnulusFrame {
+  std::vector<Eigen::Vector3d> points;                     ///< patient mm; empty: no long-axis view
+  Eigen::Vector3d towardsApex = Eigen::Vector3d::Zero();   ///< the LV axis of this frame, unit
+};
+
+/// Signed distance (mm) from the plane of `sa` to the annulus along the plane's normal turned
+/// to the apex: positive when the annulus lies beyond the plane (the plane is above the
+/// base). Each frame's mean over its points, then the median with the frames either side
+/// (cyclic), against one view's stray ends. NaN for frames without points.
+std::vector<double> annulusDepthBelowPlane(const SliceGeometry& sa, const std::vector<AnnulusFrame>& annulus);
+
+} // namespace tagmesh
