@@ -220,23 +220,18 @@ double medianOf(std::vector<double> x)
   return y[y.size() / 2];
 }
 
-double minOf(const std::vector<double>& x)
+// The extreme of the values that are not NaN (NaN when none): `sign` 1 the largest, -1 the smallest.
+double extremeOf(const std::vector<double>& x, double sign)
 {
   double m = NAN;
   for (double a : x)
-    if (!std::isnan(a))
-      m = std::isnan(m) ? a : std::min(m, a);
+    if (!std::isnan(a) && (std::isnan(m) || sign * a > sign * m))
+      m = a;
   return m;
 }
 
-double maxOf(const std::vector<double>& x)
-{
-  double m = NAN;
-  for (double a : x)
-    if (!std::isnan(a))
-      m = std::isnan(m) ? a : std::max(m, a);
-  return m;
-}
+double minOf(const std::vector<double>& x) { return extremeOf(x, -1); }
+double maxOf(const std::vector<double>& x) { return extremeOf(x, 1); }
 
 void printGroups(const std::vector<VariantResult>& all)
 {
