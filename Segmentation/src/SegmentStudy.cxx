@@ -395,8 +395,8 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
         reason = nullptr; // drawn by the user: the LV is there
       else if (darkWall)
         reason = kAboveBase;
-      else if (darkPool && bounds[i][ed].bloodLevel < o.minBloodRatio * typicalBloodAtEd)
-        reason = kBeyondApex;
+      else if (darkPool && bounds[i][ed].bloodLevel < o.minBloodRatio * typicalBloodAtEd && given[i].empty())
+        reason = kBeyondApex; // not on a slice the user drew: the LV is there (the apex stays)
       else if (bounds[i][f].epi.empty())
         reason = "no wall found";
     }
