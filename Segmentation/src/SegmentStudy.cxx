@@ -268,17 +268,15 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
   std::vector<std::string> names;
   std::vector<std::map<int, ShortAxisBoundary>> given; // per SA slice: the user's contours by frame
   std::vector<int> start;                               // per SA slice: its first segmented frame
-  auto isShortAxis = [&](const std::string& name) {
+  auto hasSlice = [&](const std::string& name, SliceRole role) {
     return std::any_of(study.slices.begin(), study.slices.end(),
-                       [&](const StudyImage& sl) { return sl.name == name && sl.role == SliceRole::SA; });
+                       [&](const StudyImage& sl) { return sl.name == name && sl.role == role; });
   };
   for (const ContourPoint& p : o.initialContours)
-    if (!isShortAxis(p.slice) && !std::any_of(study.slices.begin(), study.slices.end(), [&](const StudyImage& sl) {
-          return sl.name == p.slice && sl.role == SliceRole::LA;
-        }))
+    if (!hasSlice(p.slice, SliceRole::SA) && !hasSlice(p.slice, SliceRole::LA))
       throw Error("initial contours: the study has no short- or long-axis slice named '" + p.slice + "'");
   for (const SlicePoint& p : o.points)
-    if (!isShortAxis(p.slice))
+    if (!hasSlice(p.slice, SliceRole::SA))
       throw Error("points: the study has no short-axis slice named '" + p.slice + "'");
   for (std::size_t s = 0; s < S; ++s)
     if (study.slices[s].role == SliceRole::SA) {
@@ -432,6 +430,21 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     const SliceGeometry& g = sl.image.geometry;
     std::map<int, ShortAxisBoundary> drawn = givenBoundaries(o.initialContours, sl);
     std::optional<ShortAxisBoundary> previous;
+    // A frame's curves (found or drawn): kept, the next frame's start, and their endocardial
+    // ends on the annulus when the frame has an LV axis.
+    auto keepFrame = [&](int f, const ShortAxisBoundary& b, const std::optional<LVAxis>& axis) {
+      previous = b;
+      bounds.back()[f] = b;
+      keep.back()[f] = true;
+      if (axis && !b.endo.empty()) {
+        annulus[f].towardsApex = axis->towardsApex;
+        for (const Eigen::Vector2d& end : {b.endo.points.front(), b.endo.points.back()})
+          annulus[f].points.push_back(g.toPatient(end.x(), end.y()));
+      }
+      appendContour(out.contours, sl, f, "endo", b.endo);
+      appendContour(out.contours, sl, f, "epi", b.epi);
+      ++out.slices[s].framesWithContours;
+    };
     for (int f : frameOrder(study.endDiastolicFrame, frames)) {
       std::vector<Eigen::Vector3d> c;
       std::vector<double> area;
@@ -445,19 +458,9 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
           saNormal = gi.normal();
         }
       const std::optional<LVAxis> lvAxis = lvAxisFromShortAxis(c, area, saNormal);
-      if (const auto d = drawn.find(f); d != drawn.end()) { // kept as drawn, the next frame's start
-        ShortAxisBoundary& b = d->second;
-        b.endo.closed = b.epi.closed = false;
-        if (lvAxis && !b.endo.empty())
-          annulus[f] = {{g.toPatient(b.endo.points.front().x(), b.endo.points.front().y()),
-                         g.toPatient(b.endo.points.back().x(), b.endo.points.back().y())},
-                        lvAxis->towardsApex};
-        previous = b;
-        bounds.back()[f] = b;
-        keep.back()[f] = true;
-        appendContour(out.contours, sl, f, "endo", b.endo);
-        appendContour(out.contours, sl, f, "epi", b.epi);
-        ++out.slices[s].framesWithContours;
+      if (const auto d = drawn.find(f); d != drawn.end()) { // kept as drawn
+        d->second.endo.closed = d->second.epi.closed = false;
+        keepFrame(f, d->second, lvAxis);
         continue;
       }
       if (!lvAxis) {
@@ -497,15 +500,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
         previous.reset(); // the next frame searches afresh
         continue;
       }
-      previous = b;
-      bounds.back()[f] = b;
-      keep.back()[f] = true;
-      annulus[f].towardsApex = axis;
-      for (const Eigen::Vector2d& end : {b.endo.points.front(), b.endo.points.back()})
-        annulus[f].points.push_back(g.toPatient(end.x(), end.y()));
-      appendContour(out.contours, sl, f, "endo", b.endo);
-      appendContour(out.contours, sl, f, "epi", b.epi);
-      ++out.slices[s].framesWithContours;
+      keepFrame(f, b, lvAxis);
     }
   }
   leaveOutAboveAnnulus(study, sa, ed, stackOrder, given, annulus, keep, out);

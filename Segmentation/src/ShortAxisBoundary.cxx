@@ -175,6 +175,25 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
   const double brightCut = wallNearEndo < out.threshold
                                ? std::max(0.5 * (wallNearEndo + out.threshold), wallNearEndo + 3 * median(spread))
                                : out.threshold;
+  // Bright samples (fat, RV blood) once the ray is in the wall: the epicardium is the first
+  // edge out of the myocardium, not the stronger outer edge of a fat layer beyond. A layer is
+  // a run of bright samples; each run costs its length beyond the edge's own rise (noise and
+  // tag residue in the wall make short runs only). layerBefore[k][n]: px of layer before n.
+  std::vector<std::vector<double>> layerBefore(K);
+  for (int k = 0; k < K; ++k) {
+    layerBefore[k].assign(last[k] + 2, 0.0);
+    double closed = 0;
+    int run = 0;
+    for (int n = inWall[k]; n <= last[k]; ++n) {
+      if (I[k][n] >= brightCut) {
+        ++run;
+      } else {
+        closed += std::max(0.0, run * dr - o.brightWidthPx);
+        run = 0;
+      }
+      layerBefore[k][n + 1] = closed + std::max(0.0, run * dr - o.brightWidthPx);
+    }
+  }
   // Two passes: the second pulls each ray's thickness towards the first pass's median
   // thickness (myocardium is about as thick all round), against weak edges of neighbours.
   std::vector<int> wall;
@@ -189,28 +208,12 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
       int tailEnd = n0 + 1;
       while (hasPool && tailEnd + 1 <= last[k] && std::abs(G[k][tailEnd + 1]) <= std::abs(G[k][tailEnd]))
         ++tailEnd;
-      // Bright samples (fat, RV blood) once the ray is in the wall: the epicardium is the
-      // first edge out of the myocardium, not the stronger outer edge of a fat layer beyond.
-      // A layer is a run of bright samples; each run costs its length beyond the edge's
-      // own rise (noise and tag residue in the wall make short runs only).
-      std::vector<double> layerBefore(last[k] + 2, 0.0); // px of layer before sample n
-      double closed = 0;
-      int run = 0;
-      for (int n = inWall[k]; n <= last[k]; ++n) {
-        if (I[k][n] >= brightCut) {
-          ++run;
-        } else {
-          closed += std::max(0.0, run * dr - o.brightWidthPx);
-          run = 0;
-        }
-        layerBefore[n + 1] = closed + std::max(0.0, run * dr - o.brightWidthPx);
-      }
       for (int t = t0; t <= tMax && n0 + t <= last[k]; ++t) {
         const int n = n0 + t;
         if (prior > 0 && std::abs(n * dr - prior) > band)
           continue;
         const double g = std::abs(G[k][n]);
-        double c = -(n < tailEnd ? 0.25 * g : g) / gScale + layerBefore[n];
+        double c = -(n < tailEnd ? 0.25 * g : g) / gScale + layerBefore[k][n];
         if (typicalThickness > 0) {
           const double d = (t * across[k] - typicalThickness) / typicalThickness;
           c += o.thicknessWeight * d * d;
