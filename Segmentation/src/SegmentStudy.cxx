@@ -484,13 +484,14 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
         previous.reset();
         continue;
       }
-      // The rays start mid-cavity: with one SA slice (its centre may lie near the base), 40 %
-      // of the way from it to the apical endocardium along the axis. From half way the rays'
-      // span (155 degrees either side of the apex) missed the last 8-15 mm of wall below the
-      // base; from the centre itself the apex was lost (5 px off); 40 % put the curves' ends
-      // within 4 mm of the true base on 7 phantom variants.
+      // The rays start mid-cavity: with one or two SA slices (their centres may lie near the
+      // base), 40 % of the way from them to the apical endocardium along the axis. From half
+      // way the rays' span (155 degrees either side of the apex) missed the last 8-15 mm of
+      // wall below the base; from the centre itself the apex was lost (5 px off; two basal
+      // slices: cut flat 8 px short); 40 % put the curves' ends within 4 mm of the true base
+      // on 7 one-slice phantom variants.
       Eigen::Vector2d origin = pc.head<2>();
-      if (c.size() == 1)
+      if (c.size() <= 2)
         if (const auto apex = poolEndAlong(detagged[s][f], origin, dir.normalized(), pixelSize(g)))
           origin += 0.4 * (*apex - origin);
       const ShortAxisBoundary b = longAxisBoundary(detagged[s][f], origin, dir.normalized(), pixelSize(g),

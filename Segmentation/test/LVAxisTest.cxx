@@ -39,6 +39,27 @@ TEST(LVAxis, OneSliceTakesItsNormalTowardsThePatientsLeftFrontAndFeet)
   EXPECT_FALSE(lvAxisFromShortAxis({}, {}, apexward));
 }
 
+TEST(LVAxis, TwoSlicesTakeTheirNormalAndAnatomyNotTheCavitiesForTheApexSide)
+{
+  // A basal slice cutting the narrowing at the annulus (cavity smaller than the next slice's),
+  // the two shifted 3 mm apart by their breath-holds: the line through the centres would be
+  // tilted 17 degrees and the cavities would point it to the base.
+  const Eigen::Vector3d apexward = Eigen::Vector3d(0.6, -0.45, -0.65).normalized();
+  const Eigen::Vector3d side = apexward.unitOrthogonal(), base(10, -5, 25);
+  const std::vector<Eigen::Vector3d> centres = {base + 8 * apexward, base + 18 * apexward + 3 * side};
+  for (double sign : {1.0, -1.0}) {
+    const auto axis = lvAxisFromShortAxis(centres, {560.0, 600.0}, sign * apexward);
+    ASSERT_TRUE(axis);
+    EXPECT_NEAR(axis->towardsApex.dot(apexward), 1.0, 1e-12);
+    EXPECT_LT((axis->point - 0.5 * (centres[0] + centres[1])).norm(), 1e-12);
+  }
+  // Three or more along the usual apex direction: anatomy again decides the side.
+  const auto three = lvAxisFromShortAxis({base, base + 10 * apexward, base + 20 * apexward}, {500.0, 600.0, 400.0},
+                                         Eigen::Vector3d::UnitZ());
+  ASSERT_TRUE(three);
+  EXPECT_NEAR(three->towardsApex.dot(apexward), 1.0, 1e-9);
+}
+
 TEST(MitralAnnulus, DepthBeyondThePlaneAlongTheApexSideOfItsNormalWithOneStrayFrameOutvoted)
 {
   SliceGeometry sa;

@@ -18,8 +18,9 @@ struct LVAxis {
 Eigen::Vector3d anatomicalApexDirection();
 
 /// The axis through short-axis cavity centres (patient mm) whose cavity areas are `areas`.
-/// Two or more: their principal line, pointing where the cavity shrinks. One: the slice's
-/// normal through it, pointing to the apex's side. None: nothing.
+/// Three or more: their principal line through their mean; one or two: the slices' normal
+/// through it. It points to the apex's side (anatomicalApexDirection) when it runs within 60
+/// degrees of it, else where the cavity shrinks. None: nothing.
 std::optional<LVAxis> lvAxisFromShortAxis(const std::vector<Eigen::Vector3d>& centres,
                                           const std::vector<double>& areas, const Eigen::Vector3d& saNormal);
 
