@@ -1,6 +1,5 @@
 #include "tagmesh/segmentation/SegmentStudy.h"
 
-#include "tagmesh/segmentation/ApicalCap.h"
 #include "tagmesh/segmentation/Error.h"
 #include "tagmesh/segmentation/FloatImage.h"
 #include "tagmesh/segmentation/LVAxis.h"
@@ -154,69 +153,6 @@ void keepBetweenLVSlices(std::vector<const char*>& reasons, const std::vector<st
   for (std::size_t k = showing.front() + 1; k < showing.back(); ++k)
     if (reasons[order[k]] == kAboveBase || reasons[order[k]] == kBeyondApex)
       reasons[order[k]] = nullptr;
-}
-
-// The slice just past the most apical one that shows the cavity at frame f, left out as
-// beyond the apex or without a pool, may cut the LV's solid tip: its apical cap, found where
-// the LV axis of the cavity slices crosses it, is taken (its reason cleared). Returns the
-// slice taken, or none.
-std::optional<std::size_t> takeApicalCap(const Study& study, const std::vector<std::size_t>& sa,
-                                         const std::vector<std::size_t>& stackOrder,
-                                         const std::vector<std::vector<FloatImage>>& detagged, int f,
-                                         const ShortAxisBoundaryOptions& bo,
-                                         std::vector<std::vector<ShortAxisBoundary>>& bounds,
-                                         std::vector<const char*>& reasons)
-{
-  auto geometry = [&](std::size_t i) -> const SliceGeometry& { return study.slices[sa[i]].image.geometry; };
-  std::vector<std::size_t> order = stackOrder; // from the base to the apex
-  if (order.size() < 2)
-    return std::nullopt;
-  if ((geometry(order.back()).center() - geometry(order.front()).center()).dot(anatomicalApexDirection()) < 0)
-    std::reverse(order.begin(), order.end());
-  auto showsCavity = [&](std::size_t i) { return !reasons[i] && !bounds[i][f].endo.empty(); };
-  std::size_t k = order.size();
-  for (std::size_t m = order.size(); m-- > 0 && k == order.size();)
-    if (showsCavity(order[m]))
-      k = m;
-  if (k + 1 >= order.size())
-    return std::nullopt;
-  const std::size_t cap = order[k + 1];
-  if (reasons[cap] != kBeyondApex && reasons[cap] != kNoSeed)
-    return std::nullopt;
-  std::vector<Eigen::Vector3d> centres;
-  std::vector<double> areas;
-  for (std::size_t i = 0; i < sa.size(); ++i)
-    if (showsCavity(i)) {
-      const Eigen::Vector2d m = contourCentroid(bounds[i][f].endo);
-      centres.push_back(geometry(i).toPatient(m.x(), m.y()));
-      areas.push_back(contourArea(bounds[i][f].endo));
-    }
-  const SliceGeometry& g = geometry(cap);
-  const std::optional<LVAxis> axis = lvAxisFromShortAxis(centres, areas, g.normal());
-  const double across = axis ? g.normal().dot(axis->towardsApex) : 0;
-  if (std::abs(across) < 0.5)
-    return std::nullopt;
-  const Eigen::Vector3d x = axis->point + axis->towardsApex * (g.normal().dot(g.center() - axis->point) / across);
-  const Eigen::Vector3d p = g.toPixel(x);
-  auto epiRadiusMm = [&](std::size_t i) {
-    const Contour2D& epi = bounds[i][f].epi;
-    const Eigen::Vector2d c = contourCentroid(epi);
-    double sum = 0;
-    for (const Eigen::Vector2d& q : epi.points)
-      sum += (q - c).norm();
-    return sum / epi.points.size() * pixelSize(geometry(i));
-  };
-  auto gap = [&](std::size_t a, std::size_t b) { return (geometry(b).center() - geometry(a).center()).norm(); };
-  const bool two = k > 0 && showsCavity(order[k - 1]);
-  const double radius = expectedCapRadius(two ? epiRadiusMm(order[k - 1]) : 0, epiRadiusMm(order[k]),
-                                          two ? gap(order[k - 1], order[k]) : 0, gap(order[k], cap));
-  const std::optional<ShortAxisBoundary> found =
-      apicalCapBoundary(detagged[sa[cap]][f], p.head<2>(), pixelSize(g), bounds[order[k]][f], radius, bo);
-  if (!found)
-    return std::nullopt;
-  bounds[cap][f] = *found;
-  reasons[cap] = nullptr;
-  return cap;
 }
 
 // SA slice frames that the long-axis views' annulus lies more than half a slice thickness
@@ -463,8 +399,6 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
         reason = "no wall found";
     }
     keepBetweenLVSlices(reasons, stackOrder);
-    if (const auto cap = takeApicalCap(study, sa, stackOrder, detagged, f, o.boundary, bounds, reasons))
-      dim[*cap] = false; // a disc of wall: its tags are followed
     for (std::size_t i = 0; i < sa.size(); ++i) {
       keep[i][f] = !reasons[i];
       // Kept against its levels (a closing cavity, a slice between LV slices): its contours

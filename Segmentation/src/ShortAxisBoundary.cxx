@@ -227,7 +227,7 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
       th[k] = wall[k] * across[k];
     typicalThickness = std::max(1.0, median(th));
   }
-  std::vector<double> wallSamples, outside;
+  std::vector<double> wallSamples;
   for (int k = 0; k < K; ++k) {
     const int n0 = hasPool ? endoPath[k] : 0;
     out.epi.points.push_back(centre + (n0 + wall[k]) * dr * dirs[k]);
@@ -236,11 +236,8 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
       ray.push_back(I[k][n0 + t]);
     out.rayWallLevels.push_back(median(ray));
     wallSamples.insert(wallSamples.end(), ray.begin(), ray.end());
-    for (int n = n0 + wall[k] + static_cast<int>(1 / dr); n <= std::min(last[k], n0 + wall[k] + static_cast<int>(3 / dr)); ++n)
-      outside.push_back(I[k][n]);
   }
   out.wallLevel = median(wallSamples);
-  out.outsideLevel = median(outside);
   return out;
 }
 

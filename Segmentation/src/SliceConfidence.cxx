@@ -33,12 +33,8 @@ std::vector<double> rayThickness(const ShortAxisBoundary& b)
   return t;
 }
 
-// Blood against wall; without a cavity (an apical cap, a cavity closed at end-systole) the
-// wall against what lies beyond the epicardium.
 double contrastTerm(const ShortAxisBoundary& b)
 {
-  if (b.endo.empty())
-    return confidenceRamp(std::abs(b.wallLevel - b.outsideLevel) / std::max(1e-9, b.wallLevel), 0.1, 0.3);
   return confidenceRamp((b.bloodLevel - b.wallLevel) / std::max(1e-9, b.bloodLevel), 0.1, 0.3);
 }
 
@@ -178,8 +174,6 @@ std::vector<SliceConfidence> shortAxisConfidence(const std::vector<SliceContours
       if (m != k) {
         const double d = (centre[m] - centre[k]).norm();
         others.push_back(centre[m]);
-        if (cavityArea[m] == 0 || cavityArea[k] == 0)
-          continue; // an apical cap is a disc of wall, smaller than the slice before it
         otherWalls.push_back(wallMm[m]);
         byDistance.emplace_back(d, std::abs(std::log(std::max(1e-9, epiArea[k]) / std::max(1e-9, epiArea[m]))));
         if (cavityArea[k] > 0 && cavityArea[m] > 0)
@@ -190,8 +184,6 @@ std::vector<SliceConfidence> shortAxisConfidence(const std::vector<SliceContours
     SliceConfidence& c = out[at[k]];
     // Breath-hold misregistration moves slices up to about 5 mm off the line.
     c.centreLine = confidenceRamp(lineDistance(others, centre[k]), 15.0, 7.0);
-    if (byDistance.size() < 2)
-      continue; // an apical cap (held to the slice before it as it was found, ApicalCap.h)
     const double wall = std::abs(std::log(std::max(1e-9, wallMm[k]) / std::max(1e-9, median(otherWalls))));
     // The better of the two nearest slices: one wrong neighbour does not make a slice unsure.
     const double area = std::min(byDistance[0].second, byDistance[1].second);

@@ -126,28 +126,3 @@ TEST(SliceConfidence, ASliceWithNoKeptFrameIsUnsureAndTwoSlicesAreNotCompared)
   for (const SliceConfidence& c : shortAxisConfidence(slices, 0))
     EXPECT_DOUBLE_EQ(c.value(), 1.0);
 }
-
-TEST(SliceConfidence, AnApicalCapIsJudgedByItsOwnEdgeNotByTheWallsAndAreasOfCavitySlices)
-{
-  // The last slice a disc of wall (epicardium alone) a third of the others' area: sure when
-  // the disc stands out from what lies beyond it, unsure on contrast when it does not.
-  for (double outside : {10.0, 38.0}) {
-    auto s = stack();
-    for (auto& b : s.back().frames) {
-      b.endo = Contour2D{};
-      b.epi = circle(b.centre, 16);
-      b.bloodLevel = 40; // its centre is wall
-      b.outsideLevel = outside;
-    }
-    const std::vector<SliceConfidence> c = shortAxisConfidence(s, 0);
-    for (std::size_t i = 0; i + 1 < c.size(); ++i)
-      expectSure(c[i], "", static_cast<int>(i));
-    if (outside < 20) {
-      EXPECT_DOUBLE_EQ(c.back().value(), 1.0);
-      expectSure(c.back(), "", 4);
-    } else {
-      EXPECT_DOUBLE_EQ(c.back().contrast, 0.0);
-      expectSure(c.back(), "contrast", 4);
-    }
-  }
-}

@@ -37,7 +37,6 @@ struct ShortAxisBoundary {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero(); ///< ray origin, pixels
   double bloodLevel = 0;   ///< median intensity near the centre
   double wallLevel = 0;    ///< median intensity between the contours
-  double outsideLevel = 0; ///< median intensity 1-3 px beyond the epicardium
   double threshold = 0;    ///< blood / tissue threshold (Otsu around the centre)
   std::vector<double> rayWallLevels; ///< median intensity between the contours on each ray
 };
