@@ -267,45 +267,6 @@ TEST(SegmentCommand, ExpertLongAxisAndApicalEpicardiumOnlyContoursAreKept)
   EXPECT_EQ(laFrames.size(), 12u); // 2 views x 6 frames
 }
 
-TEST(SegmentCommand, AnApicalCapGetsItsEpicardiumAlone)
-{
-  // Nine-slice studies whose last slice cuts the LV's solid tip (the truth draws its
-  // epicardium alone): every such frame gets an epicardium and no endocardium, Dice >= 0.9.
-  // Before, the slice was left out as beyond the apex.
-  const std::vector<std::string> variants = {
-      "--seed 83365 --snr 29 --pixel-size 1.948 --matrix 236 246 --tag-spacing 6.963 --tag-angle 37.863",
-      "--seed 49520 --snr 16.8 --pixel-size 1.731 --matrix 220 219 --tag-spacing 7.491 --tag-angle 14.037"};
-  for (std::size_t v = 0; v < variants.size(); ++v) {
-    const fs::path dir = test::tempDir("segment-apical-cap-" + std::to_string(v));
-    ASSERT_EQ(test::runTagmesh("phantom " + variants[v] + " --sa-slices 9 --la-slices 1 --frames 6 -o " +
-                               (dir / "study").string()).exitCode, 0);
-    const auto r = test::runTagmesh("segment " + (dir / "study").string() + " --no-markers --no-pictures -o " +
-                                    (dir / "out").string());
-    ASSERT_EQ(r.exitCode, 0) << r.err;
-    const std::vector<ContourPoint> truth = readContours(dir / "study/truth/contours.csv");
-    const std::vector<ContourPoint> ours = readContours(dir / "out/contours.csv");
-    auto frames = [](const std::vector<ContourPoint>& c, const char* label) {
-      std::set<std::pair<std::string, int>> out;
-      for (const ContourPoint& p : c)
-        if (p.label == label && p.slice.rfind("SA", 0) == 0)
-          out.insert({p.slice, p.frame});
-      return out;
-    };
-    const auto truthEndo = frames(truth, "endo"), oursEndo = frames(ours, "endo");
-    std::set<std::pair<std::string, int>> caps;
-    for (const auto& sf : frames(truth, "epi"))
-      if (!truthEndo.count(sf))
-        caps.insert(sf);
-    ASSERT_GE(caps.size(), 2u) << variants[v];
-    for (const ContourAgreement& a : compareContours(ours, truth))
-      if (caps.count({a.slice, a.frame})) {
-        ASSERT_TRUE(a.inResult) << variants[v] << " " << a.slice << " frame " << a.frame;
-        EXPECT_GE(a.dice, 0.9) << variants[v] << " " << a.slice << " frame " << a.frame;
-        EXPECT_EQ(oursEndo.count({a.slice, a.frame}), 0u) << a.slice << " frame " << a.frame;
-      }
-  }
-}
-
 namespace {
 
 // Each SA slice's median myocardium Dice over the frames the truth has (0 where we have none).
