@@ -484,16 +484,26 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
         previous.reset();
         continue;
       }
-      // The rays start mid-cavity: with one or two SA slices (their centres may lie near the
-      // base), 40 % of the way from them to the apical endocardium along the axis. From half
-      // way the rays' span (155 degrees either side of the apex) missed the last 8-15 mm of
-      // wall below the base; from the centre itself the apex was lost (5 px off; two basal
-      // slices: cut flat 8 px short); 40 % put the curves' ends within 4 mm of the true base
-      // on 7 one-slice phantom variants.
+      // The rays start mid-cavity. SA slices that cover less than the basal half of the
+      // cavity (from the most basal centre to the apical endocardium along the axis): 40 % of
+      // the way from the most basal centre to the apex. From half way the rays' span (155
+      // degrees either side of the apex) missed the last 8-15 mm of wall below the base; from
+      // the centres themselves the apex was lost (one slice: 5 px off; two or three basal
+      // ones: cut flat 8 px short); 40 % put the curves' ends within 4 mm of the true base on
+      // 7 one-slice phantom variants. A stack that reaches further keeps its centres' mean.
       Eigen::Vector2d origin = pc.head<2>();
-      if (c.size() <= 2)
-        if (const auto apex = poolEndAlong(detagged[s][f], origin, dir.normalized(), pixelSize(g)))
-          origin += 0.4 * (*apex - origin);
+      double basal = 0, apical = 0; // the end centres' distances along the axis from the mean
+      for (const Eigen::Vector3d& x : c) {
+        basal = std::min(basal, (x - mean).dot(axis));
+        apical = std::max(apical, (x - mean).dot(axis));
+      }
+      if (const auto apex = poolEndAlong(detagged[s][f], origin, dir.normalized(), pixelSize(g))) {
+        const Eigen::Vector2d from = g.toPixel(mean + basal * axis).head<2>();
+        const Eigen::Vector2d last = g.toPixel(mean + apical * axis).head<2>();
+        const double span = (*apex - from).dot(dir);
+        if (span > 0 && (last - from).dot(dir) < 0.5 * span)
+          origin = from + 0.4 * (*apex - from);
+      }
       const ShortAxisBoundary b = longAxisBoundary(detagged[s][f], origin, dir.normalized(), pixelSize(g),
                                                    o.longAxis, previous ? &*previous : nullptr);
       if (b.endo.empty() || b.epi.empty()) {
