@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace tagmesh {
 
-std::vector<double> annulusDepthBelowPlane(const SliceGeometry& sa, const std::vector<AnnulusFrame>& annulus)
+std::vector<double> annulusDepthBelowPlane(const SliceGeometry& sa, const std::vector<AnnulusFrame>& annulus,
+                                           double maxViewSpreadMm)
 {
   const int F = static_cast<int>(annulus.size());
   std::vector<double> depth(F, NAN);
@@ -17,9 +19,20 @@ std::vector<double> annulusDepthBelowPlane(const SliceGeometry& sa, const std::v
     if (n.dot(a.towardsApex) < 0)
       n = -n;
     double sum = 0;
-    for (const Eigen::Vector3d& p : a.points)
-      sum += n.dot(p - sa.center());
-    depth[f] = sum / a.points.size();
+    std::map<std::size_t, std::pair<double, int>> byView; // view -> (sum, count)
+    for (std::size_t k = 0; k < a.points.size(); ++k) {
+      const double d = n.dot(a.points[k] - sa.center());
+      sum += d;
+      auto& v = byView[a.views.size() == a.points.size() ? a.views[k] : 0];
+      v.first += d;
+      ++v.second;
+    }
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& [view, v] : byView) {
+      lo = std::min(lo, v.first / v.second);
+      hi = std::max(hi, v.first / v.second);
+    }
+    depth[f] = hi - lo > maxViewSpreadMm ? NAN : sum / a.points.size();
   }
   std::vector<double> out(F, NAN);
   for (int f = 0; f < F; ++f) {

@@ -438,8 +438,10 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       keep.back()[f] = true;
       if (axis && !b.endo.empty()) {
         annulus[f].towardsApex = axis->towardsApex;
-        for (const Eigen::Vector2d& end : {b.endo.points.front(), b.endo.points.back()})
+        for (const Eigen::Vector2d& end : {b.endo.points.front(), b.endo.points.back()}) {
           annulus[f].points.push_back(g.toPatient(end.x(), end.y()));
+          annulus[f].views.push_back(s);
+        }
       }
       appendContour(out.contours, sl, f, "endo", b.endo);
       appendContour(out.contours, sl, f, "epi", b.epi);

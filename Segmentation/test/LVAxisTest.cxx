@@ -60,6 +60,35 @@ TEST(LVAxis, TwoSlicesTakeTheirNormalAndAnatomyNotTheCavitiesForTheApexSide)
   EXPECT_NEAR(three->towardsApex.dot(apexward), 1.0, 1e-9);
 }
 
+TEST(MitralAnnulus, FramesWhoseViewsDisagreeSayNothing)
+{
+  // Two views 4 mm apart agree (a saddle-shaped annulus cut in two places); at frames 2-4 the
+  // second view's curves collapsed into the cavity, their ends 20 mm beyond the first's.
+  SliceGeometry sa;
+  sa.columns = sa.rows = 101;
+  sa.origin = {-50, -50, 10}; // centre (0, 0, 10), normal +z
+  std::vector<AnnulusFrame> annulus(7);
+  for (std::size_t f = 0; f < annulus.size(); ++f) {
+    annulus[f].towardsApex = -Eigen::Vector3d::UnitZ();
+    const double second = (f >= 2 && f <= 4) ? 20 : 4;
+    for (const auto& [view, depth] : {std::pair<std::size_t, double>{3, -2}, {5, -2 + second}})
+      for (double y : {-20.0, 20.0}) {
+        annulus[f].points.push_back({30, y, 10 - depth});
+        annulus[f].views.push_back(view);
+      }
+  }
+  const std::vector<double> d = annulusDepthBelowPlane(sa, annulus);
+  EXPECT_NEAR(d[0], 0, 1e-9); // the views' mean
+  EXPECT_NEAR(d[1], 0, 1e-9); // frames 0 and 1 (frame 2 says nothing)
+  for (int f : {2, 3, 4})
+    EXPECT_TRUE(std::isnan(d[f])) << f;
+  EXPECT_NEAR(d[5], 0, 1e-9);
+  // Trusted as one view, the collapsed frames would put the plane 6 mm above the base.
+  for (auto& a : annulus)
+    a.views.clear();
+  EXPECT_NEAR(annulusDepthBelowPlane(sa, annulus)[3], 8, 1e-9);
+}
+
 TEST(MitralAnnulus, DepthBeyondThePlaneAlongTheApexSideOfItsNormalWithOneStrayFrameOutvoted)
 {
   SliceGeometry sa;
