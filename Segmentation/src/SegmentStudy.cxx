@@ -13,7 +13,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <set>
 
 namespace tagmesh {
 namespace {
@@ -68,12 +67,18 @@ std::vector<int> frameOrder(int ed, int n)
   return order;
 }
 
+// A point at `pixel` (pixels and mm off the plane) lies off the slice: farther from its plane
+// than half its thickness (at least half a pixel).
+bool offSlicePlane(const SliceGeometry& g, const Eigen::Vector3d& pixel)
+{
+  return std::abs(pixel.z()) > 0.5 * std::max(g.thickness, g.columnSpacing) + 1e-6;
+}
+
 // A user's contours of one slice, per frame drawn (pixels of the slice): each is kept as
 // drawn at its frame, and the frames between are propagated from them.
 std::map<int, ShortAxisBoundary> givenBoundaries(const std::vector<ContourPoint>& given, const StudyImage& slice)
 {
   const SliceGeometry& g = slice.image.geometry;
-  const double halfThickness = 0.5 * std::max(g.thickness, g.columnSpacing); // mm
   const int frames = static_cast<int>(slice.image.frames.size());
   std::map<int, ShortAxisBoundary> out;
   for (const ContourPoint& p : given) {
@@ -83,7 +88,7 @@ std::map<int, ShortAxisBoundary> givenBoundaries(const std::vector<ContourPoint>
       throw Error("initial contours: " + slice.name + " has no frame " + std::to_string(p.frame) + " (it has " +
                   std::to_string(frames) + ")");
     const Eigen::Vector3d q = g.toPixel(p.x);
-    if (!std::isfinite(q.x()) || std::abs(q.z()) > halfThickness + 1e-6 || q.x() < 0 ||
+    if (!std::isfinite(q.x()) || offSlicePlane(g, q) || q.x() < 0 ||
         q.y() < 0 || q.x() > g.columns - 1 || q.y() > g.rows - 1)
       throw Error("initial contours: point " + std::to_string(p.index) + " of " + slice.name + " " + p.label +
                   " lies outside the slice (off the image or its plane)");
@@ -156,8 +161,8 @@ void keepBetweenLVSlices(std::vector<const char*>& reasons, const std::vector<st
 }
 
 // SA slice frames that the long-axis views' annulus lies more than half a slice thickness
-// beyond are above the base: their contours are taken back (not between two LV slices, not
-// drawn by the user). On 24 systolic frames of a basal slice over AV-groove fat the annulus
+// beyond are above the base: they are not kept (not between two LV slices, not drawn by
+// the user). On 24 systolic frames of a basal slice over AV-groove fat the annulus
 // lay 6-15 mm beyond the plane, and 0-9 mm short of it where the slice showed the LV. Only
 // when the long-axis curves reach above every SA slice kept at end-diastole (by a quarter
 // thickness): curves that stop short of the base (a small heart's thick systolic wall ended
@@ -175,7 +180,6 @@ void leaveOutAboveAnnulus(const Study& study, const std::vector<std::size_t>& sa
   for (std::size_t i = 0; i < sa.size(); ++i)
     if (keep[i][ed] && !(depth[i][ed] <= -0.25 * study.slices[sa[i]].image.geometry.thickness))
       return;
-  std::set<std::pair<std::string, int>> dropped;
   for (int f = 0; f < frames; ++f) {
     std::vector<const char*> reasons(sa.size(), nullptr);
     for (std::size_t i = 0; i < sa.size(); ++i)
@@ -188,13 +192,8 @@ void leaveOutAboveAnnulus(const Study& study, const std::vector<std::size_t>& sa
       if (keep[i][f] && reasons[i] == kAboveBase) {
         keep[i][f] = false;
         ++out.slices[sa[i]].leftOut[kAboveBase];
-        --out.slices[sa[i]].framesWithContours;
-        dropped.insert({study.slices[sa[i]].name, f});
       }
   }
-  out.contours.erase(std::remove_if(out.contours.begin(), out.contours.end(),
-                                    [&](const ContourPoint& c) { return dropped.count({c.slice, c.frame}) > 0; }),
-                     out.contours.end());
 }
 
 // " (SA01: reason; ...)": why each slice was left out, for the one-line error.
@@ -298,7 +297,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
         std::optional<Eigen::Vector3d> at;
         if (click != o.points.end()) {
           at = g.toPixel(click->x);
-          if (std::abs(at->z()) > 0.5 * std::max(g.thickness, g.columnSpacing) + 1e-6)
+          if (offSlicePlane(g, *at))
             throw Error("points: the point of " + click->slice + " lies " + std::to_string(std::abs(at->z())) +
                         " mm off its plane");
         } else if (o.seed)
@@ -404,14 +403,8 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       // Kept against its levels (a closing cavity, a slice between LV slices): its contours
       // stand, but its tags, pressed into a thick wall, are not followed (identity switches).
       paused[i][f] = keep[i][f] && dim[i] && !given[i].count(f);
-      if (reasons[i]) {
+      if (reasons[i])
         ++out.slices[sa[i]].leftOut[reasons[i]];
-        continue;
-      }
-      const StudyImage& sl = study.slices[sa[i]];
-      appendContour(out.contours, sl, f, "endo", bounds[i][f].endo);
-      appendContour(out.contours, sl, f, "epi", bounds[i][f].epi);
-      ++out.slices[sa[i]].framesWithContours;
     }
   }
   // Long-axis slices: rays from the LV axis of the same frame's short-axis contours. Their
@@ -517,6 +510,16 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     }
   }
   leaveOutAboveAnnulus(study, sa, ed, stackOrder, given, annulus, keep, out);
+  // The SA contours of the frames kept, ahead of the long-axis ones.
+  std::vector<ContourPoint> saContours;
+  for (int f = 0; f < frames; ++f)
+    for (std::size_t i = 0; i < sa.size(); ++i)
+      if (keep[i][f]) {
+        appendContour(saContours, study.slices[sa[i]], f, "endo", bounds[i][f].endo);
+        appendContour(saContours, study.slices[sa[i]], f, "epi", bounds[i][f].epi);
+        ++out.slices[sa[i]].framesWithContours;
+      }
+  out.contours.insert(out.contours.begin(), saContours.begin(), saContours.end());
   std::vector<SliceContoursOverCycle> overCycle;
   for (std::size_t i = 0; i < sa.size(); ++i)
     overCycle.push_back({study.slices[sa[i]].image.geometry, bounds[i], keep[i]});
