@@ -28,6 +28,15 @@ void printFitSummary(const nlohmann::json& s, const std::string& out)
             << formatNumber(s["contour_distance_mm"]["mean"].get<double>(), 3) << " mm, max "
             << formatNumber(s["contour_distance_mm"]["max"].get<double>(), 2) << " mm (TPS baseline "
             << formatNumber(s["tps"]["contour_distance_mm"]["mean"].get<double>(), 3) << " mm)\n";
+  if (s.contains("slice_correction")) {
+    const auto& c = s["slice_correction"];
+    std::cout << "  slice shifts (breath-hold correction): largest " << formatNumber(c["largest_shift_mm"].get<double>(), 2)
+              << " mm; SA-LA crossings to their contours " << formatNumber(c["rms_before_mm"].get<double>(), 2)
+              << " -> " << formatNumber(c["rms_after_mm"].get<double>(), 2) << " mm rms\n";
+  }
+  if (s["folds"]["attempts"].size() > 1)
+    std::cout << "  the fit folded at landmark weight " << formatNumber(s["folds"]["attempts"][0]["landmark_weight"].get<double>(), 3)
+              << "; shipped at " << formatNumber(s["landmark_weight"].get<double>(), 3) << " (summary.json: folds)\n";
   if (s.contains("unsure_slices") && !s["unsure_slices"].empty())
     std::cout << "  unsure slices" << (s["unsure_slices"][0].value("used", true) ? " (fitted anyway): " : " left out: ")
               << unsureSlicesText(s["unsure_slices"]) << "\n";
@@ -67,7 +76,7 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
   struct Args {
     std::string study, contours, mapping, model, out, truth;
     int frame = -1;
-    bool keepModelMesh = false, noSliding = false, noBaseLimit = false, noApicalRings = false, noFem = false, json = false;
+    bool keepModelMesh = false, exact = false, noSliceCorrection = false, noSliding = false, noBaseLimit = false, noApicalRings = false, noFem = false, json = false;
     FitRequest request;
   };
   auto a = std::make_shared<Args>();
@@ -87,9 +96,21 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
       ->check(CLI::Range(2, 10000))
       ->capture_default_str();
   cmd->add_flag("--apex-landmark", a->request.landmarks.apex, "Add the apex landmarks of the LA slices");
+  cmd->add_flag("--exact", a->exact,
+                "The paper's fit: landmarks interpolated (weight 100), contours as given, no slice correction");
+  cmd->add_option("--landmark-weight", a->request.fit.lsd.weight,
+                  "Landmark weight against the shape's 1 per vertex (100: interpolated; default: soft)")
+      ->check(CLI::Range(0.01, 1e4))
+      ->capture_default_str();
   cmd->add_option("--lsd-iterations", a->request.fit.lsd.iterations, "LSD rotation re-estimations")
       ->check(CLI::Range(0, 20))
       ->capture_default_str();
+  cmd->add_option("--contour-smoothing", a->request.contourSmoothing,
+                  "Drawing noise smoothed out of the contours: Gaussian width along them, mm (0: as given)")
+      ->check(CLI::Range(0.0, 20.0))
+      ->capture_default_str();
+  cmd->add_flag("--no-slice-correction", a->noSliceCorrection,
+                "Fit the slices where they are (no breath-hold shift estimated from the SA-LA crossings)");
   cmd->add_flag("--no-sliding", a->noSliding, "Keep the model landmarks where the pairing put them (no sliding before LSD)");
   cmd->add_option("--contour-rounds", a->request.fit.contours.rounds,
                   "Rounds of LSD pulling the surface's cuts by the slice planes onto the contours (0: off)")
@@ -127,7 +148,7 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_flag("--use-unsure-slices", a->request.useUnsureSlices,
                 "Fit the slices the segmentation is unsure of too (default: left out, named in the summary)");
   cmd->add_flag("--json", a->json, "Print the summary as JSON");
-  cmd->callback([a, &global]() {
+  cmd->callback([a, cmd, &global]() {
     refuseOutputOverInputs(a->out, {a->study, a->contours, a->mapping, a->model, a->truth});
     if (a->study.empty() == a->contours.empty())
       throw Error("fit: give either a study or --contours");
@@ -144,6 +165,15 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
     r.baseLimit = !a->noBaseLimit;
     r.apicalRings = !a->noApicalRings;
     r.fit.slide = !a->noSliding;
+    r.sliceCorrection = !a->noSliceCorrection;
+    if (a->exact) {
+      if (cmd->count("--landmark-weight") || cmd->count("--contour-smoothing") || a->noSliceCorrection)
+        throw Error("fit: --exact sets the landmark weight, the smoothing and the slice correction; give it alone");
+      r.fit.lsd.weight = 100;
+      r.contourSmoothing = 0;
+      r.sliceCorrection = false;
+    }
+    r.fit.pass2.weight = r.fit.lsd.weight; // pass 2 holds the landmarks as LSD did, with its factorisation
     r.fem = !a->noFem;
     ProgressBar bar(global.quiet);
     OutputStage stage(a->out);

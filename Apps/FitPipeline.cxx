@@ -4,6 +4,7 @@
 #include "MeshViews.h"
 
 #include "tagmesh/deformation/FemExport.h"
+#include "tagmesh/deformation/FoldFreeFit.h"
 #include "tagmesh/deformation/IsotropicRemeshing.h"
 #include "tagmesh/deformation/LandmarkEmbedding.h"
 #include "tagmesh/deformation/MeshIO.h"
@@ -15,6 +16,7 @@
 #include "tagmesh/deformation/ThinPlateSpline.h"
 #include "tagmesh/deformation/TriangleQuality.h"
 #include "tagmesh/deformation/ValenceThreeRemoval.h"
+#include "tagmesh/landmarks/ContourSmoothing.h"
 #include "tagmesh/landmarks/ContradictingLandmarks.h"
 #include "tagmesh/landmarks/LandmarkPointSets.h"
 #include "tagmesh/landmarks/LVFrame.h"
@@ -96,6 +98,25 @@ nlohmann::json contourDistanceJson(const TriangleMesh& surface, const std::vecto
 {
   const ContourDistance d = contourDistance(surface, contours);
   return {{"mean", d.mean}, {"max", d.max}, {"cut_points", d.points}};
+}
+
+nlohmann::json foldsJson(const SurfaceFolds& f)
+{
+  return {{"self_intersecting_triangles", f.selfIntersecting}, {"flipped_triangles", f.flipped},
+          {"slivers", f.slivers}, {"sliver_floor", f.floor}, {"min_radius_ratio", f.minRadiusRatio}};
+}
+
+nlohmann::json sliceCorrectionJson(const SliceAlignment& a)
+{
+  nlohmann::json shifts = nlohmann::json::array();
+  double largest = 0;
+  for (const SliceShift& s : a.shifts) {
+    shifts.push_back({{"slice", s.slice}, {"shift_mm", {s.shift.x(), s.shift.y(), s.shift.z()}},
+                      {"length_mm", s.shift.norm()}, {"crossings", s.crossings}});
+    largest = std::max(largest, s.shift.norm());
+  }
+  return {{"crossings", a.crossings}, {"rms_before_mm", a.rmsBefore}, {"rms_after_mm", a.rmsAfter},
+          {"largest_shift_mm", largest}, {"slices", shifts}};
 }
 
 double since(std::chrono::steady_clock::time_point t0)
@@ -282,8 +303,21 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   // Landmarks.
   report(0.7, "landmarks");
   t = std::chrono::steady_clock::now();
-  const std::vector<SliceContours> slices = groupSliceContours(contours, frame, r.columns.roles);
+  std::vector<SliceContours> slices = groupSliceContours(contours, frame, r.columns.roles);
+  for (SliceContours& s : slices)
+    for (Eigen::MatrixX3d* c : {&s.endo, &s.epi})
+      *c = smoothContour(*c, s.closed(), r.contourSmoothing);
+  if (r.sliceCorrection) {
+    const SliceAlignment a = estimateSliceShifts(slices, r.alignment);
+    slices = shiftSlices(slices, a);
+    summary["slice_correction"] = sliceCorrectionJson(a);
+  }
   LandmarkSet lm = pairLandmarks(slices, model.V, model.F, r.landmarks);
+  summary["slices_paired_inside_model_base"] = nlohmann::json::array();
+  for (const PlaneCorrespondence& pc : lm.planes)
+    if (pc.movedInsideBase)
+      summary["slices_paired_inside_model_base"].push_back(
+          {{"slice", pc.slice}, {"relative_position", pc.relativePosition}});
   // Pairs that contradict a nearer one (SA and LA samples where the contours cross) are left
   // out of the fit and of TPS, and listed.
   {
@@ -332,11 +366,20 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
     }
   }
   summary["apical_rings"] = rings;
-  const SurfaceFit fit = fitSurface(model, emb.model, emb.image, r.fit, base, attractPlanes);
+  const PreparedModel prepared = prepareSurfaceFit(model, r.fit);
+  const FoldFreeFit checked = fitSurfaceFoldFree(prepared, emb.model, emb.image, r.fit, base, attractPlanes);
+  const SurfaceFit& fit = checked.fit;
+  summary["landmark_weight"] = checked.attempts.back().weight;
+  summary["folds"]["fitted"] = foldsJson(checked.attempts.back().folds);
+  summary["folds"]["lsd"] = foldsJson(surfaceFolds(fit.lsd, &fit.aligned));
+  for (const FitAttempt& a : checked.attempts)
+    summary["folds"]["attempts"].push_back(
+        {{"landmark_weight", a.weight}, {"mean_residual_mm", a.meanResidual}, {"problem", a.problem()}});
+  summary["sliver_relaxation"] = {{"vertices", fit.relaxedVertices}, {"max_move_mm", fit.relaxedMaxMove}};
   summary["base_limited_vertices"] = fit.baseLimitedVertices;
   summary["contour_points"] = fit.contourPoints;
   summary["landmark_slide_mm"] = fit.meanSlide;
-  seconds["lso_pass1"] = fit.secondsPass1;
+  seconds["lso_pass1"] = prepared.seconds;
   seconds["global"] = fit.secondsGlobal;
   seconds["sliding"] = fit.secondsSliding;
   seconds["lsd"] = fit.secondsLsd;
@@ -357,7 +400,8 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   const TriangleMesh tps = thinPlateSplineWarp(input, surfacePointPositions(onInput, input), emb.image);
   seconds["tps"] = since(t);
   writeTriangleMesh(tps, stage.path("tps.vtp"));
-  summary["tps"] = {{"quality", qualityJson(tps)}, {"contour_distance_mm", contourDistanceJson(tps, planeContours)}};
+  summary["tps"] = {{"quality", qualityJson(tps)}, {"contour_distance_mm", contourDistanceJson(tps, planeContours)},
+                    {"folds", foldsJson(surfaceFolds(tps, &input))}};
 
   // The fitted surface's own LV frame: the FEM surfaces and the report's cameras use it.
   const LVFrame fittedFrame = modelLVFrame(fit.fitted.V, fit.fitted.F);

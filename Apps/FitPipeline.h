@@ -9,6 +9,7 @@
 #include "tagmesh/landmarks/ApicalRings.h"
 #include "tagmesh/landmarks/ExternalContours.h"
 #include "tagmesh/landmarks/LandmarkPairing.h"
+#include "tagmesh/landmarks/SliceAlignment.h"
 #include "tagmesh/segmentation/OutputStage.h"
 #include "tagmesh/segmentation/SegmentStudy.h"
 
@@ -40,7 +41,24 @@ struct FitRequest {
     o.apex = false;
     return o;
   }();
-  SurfaceFitOptions fit;
+  /// Gaussian width (mm along the contour) of the drawing-noise smoothing of every contour
+  /// before alignment and sampling (ContourSmoothing.h); 0: the contours as given.
+  double contourSmoothing = 5.0;
+  /// Estimate each slice's breath-hold shift from the SA-LA crossings and fit the shifted
+  /// contours (SliceAlignment.h); the shifts go into the summary.
+  bool sliceCorrection = true;
+  SliceAlignmentOptions alignment;
+  /// Landmarks held softly by default: LSD and pass 2 weigh each landmark 0.3 against the
+  /// shape's 1 per vertex, so that a few millimetres of disagreement between slices (drawing
+  /// noise, what the slice correction leaves) bend the surface smoothly instead of into
+  /// bumps at the landmarks (docs/fit.md). exactFit() is the paper's interpolation.
+  SurfaceFitOptions fit = softLandmarkFit();
+  static SurfaceFitOptions softLandmarkFit()
+  {
+    SurfaceFitOptions o;
+    o.lsd.weight = o.pass2.weight = 0.3;
+    return o;
+  }
   /// Keep the fit below the image's base plane (the long-axis contours' ends; only with
   /// long-axis contours, since without them the base is merely the most basal slice).
   bool baseLimit = true;

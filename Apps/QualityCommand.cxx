@@ -3,6 +3,7 @@
 
 #include "tagmesh/deformation/MeshIO.h"
 #include "tagmesh/deformation/QualityReport.h"
+#include "tagmesh/deformation/SurfaceFolds.h"
 #include "tagmesh/segmentation/CsvTable.h"
 #include "tagmesh/segmentation/Error.h"
 
@@ -26,6 +27,7 @@ void addQualityCommand(CLI::App& app, const GlobalOptions& global)
     const TriangleMesh m = readTriangleMesh(*mesh);
     const Eigen::VectorXd r = radiusRatios(m);
     const QualityStats q = qualityStats(r, *bins);
+    const SurfaceFolds folds = surfaceFolds(m);
     const std::string p = prefix->empty() ? std::filesystem::path(*mesh).stem().string() + "_quality" : *prefix;
     const std::filesystem::path parent = std::filesystem::path(p).parent_path();
     std::error_code ec;
@@ -38,7 +40,9 @@ void addQualityCommand(CLI::App& app, const GlobalOptions& global)
       return;
     std::cout << *mesh << ": " << m.F.rows() << " triangles, radius ratio mean " << formatNumber(q.mean, 4) << ", min "
               << formatNumber(q.min, 4) << ", 5% " << formatNumber(q.p5, 4) << ", median " << formatNumber(q.p50, 4)
-              << ", 95% " << formatNumber(q.p95, 4) << ", max " << formatNumber(q.max, 4) << "\n  histogram: " << p
+              << ", 95% " << formatNumber(q.p95, 4) << ", max " << formatNumber(q.max, 4)
+              << "\n  self-intersecting triangles: " << folds.selfIntersecting << ", below radius ratio "
+              << formatNumber(folds.floor, 2) << ": " << folds.slivers << "\n  histogram: " << p
               << ".csv, " << p << ".png\n";
   });
 }

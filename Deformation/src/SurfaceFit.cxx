@@ -148,6 +148,12 @@ SurfaceFit fitSurface(const PreparedModel& pm, const std::vector<SurfacePoint>& 
       }
     fit.fitted = laplacianSurfaceOptimization(fit.lsd, pm.connectivity, hard, targets(rows, Eigen::all), o.pass2);
   }
+  if (o.relaxSlivers) {
+    const SliverRelaxation r = relaxSlivers(fit.fitted, *pm.connectivity, base, o.slivers);
+    fit.fitted.V = r.V;
+    fit.relaxedVertices = r.movedVertices;
+    fit.relaxedMaxMove = r.maxMove;
+  }
   fit.secondsPass2 = since(t);
   return fit;
 }

@@ -100,6 +100,10 @@ LandmarkSet pairLandmarks(const std::vector<SliceContours>& slices, const Eigen:
     if (!im.lengthKnown) // one slice, no long axis: mid-ventricular
       local.z() = -0.5 * mo.length / scale;
     pc.relativePosition = im.length > 0 ? -local.z() / im.length : 0.5;
+    if (s.role == SliceRole::SA && im.length > 0 && pc.relativePosition < o.baseInset) {
+      local.z() = -o.baseInset * im.length;
+      pc.movedInsideBase = true;
+    }
     pc.modelPoint = mo.fromLocal(scale * local);
     out.planes.push_back(pc);
 

@@ -40,6 +40,31 @@ bool isOpenCurve(const Eigen::MatrixX3d& P)
   return (P.row(P.rows() - 1) - P.row(0)).norm() > 5 * steps[steps.size() / 2];
 }
 
+// An open curve whose rows start anywhere along it (tables whose rows were shifted
+// cyclically): rotated so that its widest step, the opening at the base, falls between its
+// last point and its first.
+Eigen::MatrixX3d openAtWidestStep(const Eigen::MatrixX3d& P)
+{
+  const Eigen::Index n = P.rows();
+  if (n < 3)
+    return P;
+  Eigen::Index widest = n - 1; // the step from row n-1 back to row 0
+  double best = (P.row(0) - P.row(n - 1)).norm();
+  for (Eigen::Index i = 0; i + 1 < n; ++i) {
+    const double d = (P.row(i + 1) - P.row(i)).norm();
+    if (d > best) {
+      best = d;
+      widest = i;
+    }
+  }
+  if (widest == n - 1)
+    return P;
+  Eigen::MatrixX3d out(n, 3);
+  for (Eigen::Index k = 0; k < n; ++k)
+    out.row(k) = P.row((widest + 1 + k) % n);
+  return out;
+}
+
 } // namespace
 
 std::vector<SliceContours> groupSliceContours(const std::vector<ContourPoint>& points, int frame,
@@ -97,7 +122,11 @@ std::vector<SliceContours> groupSliceContours(const std::vector<ContourPoint>& p
     const auto it = roles.find(s.slice);
     const bool parallel = std::abs(s.normal.dot(out[best].normal)) > std::cos(20.0 * M_PI / 180.0);
     s.role = it != roles.end() ? it->second
-                               : (parallel && !(oneGroup && isOpenCurve(s.endo)) ? SliceRole::SA : SliceRole::LA);
+                               : (parallel && !(oneGroup && isOpenCurve(openAtWidestStep(s.endo))) ? SliceRole::SA : SliceRole::LA);
+    if (s.role == SliceRole::LA)
+      for (Eigen::MatrixX3d* c : {&s.endo, &s.epi})
+        if (c->rows() >= 3)
+          *c = openAtWidestStep(*c);
   }
   return out;
 }

@@ -25,3 +25,10 @@ foreach(k RANGE 0 11)
     COMMAND TagMeshRobustnessSweep --quick --only ${k} --work ${PROJECT_BINARY_DIR}/Testing/sweep-subset)
   set_tests_properties(RobustnessSweep.Variant${k} PROPERTIES TIMEOUT 300 LABELS sweep)
 endforeach()
+
+# The fit on defected contours (`TagMeshFitDefectSweep`, docs/fit.md): phantom truth turned
+# into what experts hand over, fitted by the tagmesh command, scored against the true surface.
+add_executable(TagMeshFitDefectSweep FitDefectSweep.cxx ChildProcess.cxx)
+target_link_libraries(TagMeshFitDefectSweep PRIVATE TagMeshPhantom TagMesh::Segmentation nlohmann_json::nlohmann_json)
+target_compile_definitions(TagMeshFitDefectSweep PRIVATE TAGMESH_EXE="$<TARGET_FILE:tagmesh>")
+add_dependencies(TagMeshFitDefectSweep tagmesh)

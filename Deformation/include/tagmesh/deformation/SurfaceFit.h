@@ -10,6 +10,7 @@
 #include "tagmesh/deformation/LaplacianSurfaceOptimization.h"
 #include "tagmesh/deformation/MeshConnectivity.h"
 #include "tagmesh/deformation/Similarity.h"
+#include "tagmesh/deformation/SliverRelaxation.h"
 #include "tagmesh/deformation/SurfacePoints.h"
 
 #include <memory>
@@ -41,6 +42,9 @@ struct SurfaceFitOptions {
   LsoOptions pass2 = pass2Defaults();
   BaseLimitOptions baseLimit; ///< with a base plane: how LSD keeps the surface below it
   ContourAttractionOptions contours; ///< with contours: LSD pulls the surface's cuts onto them
+  /// After pass 2, slivers relaxed along the surface (SliverRelaxation.h); false keeps pass 2's mesh.
+  bool relaxSlivers = true;
+  SliverRelaxationOptions slivers;
 
   static LsoOptions pass2Defaults()
   {
@@ -68,7 +72,9 @@ struct SurfaceFit {
   Similarity global;    ///< model -> image
   TriangleMesh aligned; ///< pass 1 under the global similarity
   TriangleMesh lsd;     ///< after LSD
-  TriangleMesh fitted;  ///< after LSO pass 2
+  TriangleMesh fitted;  ///< after LSO pass 2 (and the sliver relaxation)
+  int relaxedVertices = 0;      ///< vertices the sliver relaxation moved
+  double relaxedMaxMove = 0;    ///< mm, the farthest one of them moved
   int baseLimitedVertices = 0; ///< vertices LSD held on the base plane
   int contourPoints = 0;        ///< cut points LSD pulled onto the contours in its last round
   /// Wall-clock seconds of each stage (pass1: preparation, 0 when it was prepared before).

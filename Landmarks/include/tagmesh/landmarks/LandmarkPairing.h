@@ -20,6 +20,10 @@ struct LandmarkOptions {
   bool apex = true;         ///< one apex landmark per LA slice whose epicardium turns round the apex
   std::optional<Eigen::Vector3d> imageReference; ///< angle 0 in the image (patient mm), e.g. towards the RV
   std::optional<Eigen::Vector3d> modelReference; ///< the same anatomical direction in the model frame
+  /// An SA plane that maps beyond the model's base (the image's base, from the LA contours'
+  /// ends, lies below a basal slice that still shows myocardium) is paired with the model's
+  /// cut this far inside it (fraction of base to apex) instead of missing the model.
+  double baseInset = 0.05;
 };
 
 struct PlaneCorrespondence {
@@ -27,6 +31,7 @@ struct PlaneCorrespondence {
   SliceRole role = SliceRole::SA;
   Eigen::Vector3d imagePoint, imageNormal, modelPoint, modelNormal;
   double relativePosition = 0; ///< 0 at the base, 1 at the apex (where the plane meets the axis)
+  bool movedInsideBase = false; ///< an SA plane beyond the base, paired at LandmarkOptions::baseInset
 };
 
 struct LandmarkSet {

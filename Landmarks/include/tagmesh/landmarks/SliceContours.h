@@ -1,7 +1,9 @@
 #pragma once
 // The contours of one frame grouped by slice, as the landmark steps use them: per slice its
 // plane (fitted to the points), its role, and its endo/epi polylines in patient mm. Short-
-// axis contours are closed loops; long-axis contours are open curves from base to base.
+// axis contours are closed loops; long-axis contours are open curves from base to base
+// (rows that start anywhere along the curve are rotated so that its widest step, the
+// opening at the base, is between its ends).
 #include "tagmesh/segmentation/ContourTable.h"
 #include "tagmesh/segmentation/StudyManifest.h"
 

@@ -1,0 +1,82 @@
+#include "tagmesh/deformation/SurfaceFolds.h"
+
+#include "tagmesh/deformation/TriangleQuality.h"
+#include "tagmesh/segmentation/Error.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <Eigen/Geometry>
+
+#include <iterator>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace tagmesh {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+
+Eigen::Vector3d normal(const TriangleMesh& m, Eigen::Index f)
+{
+  const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), c = m.V.row(m.F(f, 2));
+  return (b - a).cross(c - a);
+}
+
+int selfIntersectingTriangles(const TriangleMesh& m)
+{
+  Mesh cg;
+  std::vector<Mesh::Vertex_index> v;
+  v.reserve(m.V.rows());
+  for (Eigen::Index i = 0; i < m.V.rows(); ++i)
+    v.push_back(cg.add_vertex(Kernel::Point_3(m.V(i, 0), m.V(i, 1), m.V(i, 2))));
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
+    if (cg.add_face(v[m.F(f, 0)], v[m.F(f, 1)], v[m.F(f, 2)]) == Mesh::null_face())
+      throw Error("fold check: triangle " + std::to_string(f) + " makes the surface non-manifold");
+  std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
+  CGAL::Polygon_mesh_processing::self_intersections(faces(cg), cg, std::back_inserter(pairs));
+  std::set<Mesh::Face_index> crossing;
+  for (const auto& [a, b] : pairs) {
+    crossing.insert(a);
+    crossing.insert(b);
+  }
+  return static_cast<int>(crossing.size());
+}
+
+} // namespace
+
+std::string SurfaceFolds::problem() const
+{
+  std::string out;
+  auto add = [&](int n, const std::string& what) {
+    if (n > 0)
+      out += (out.empty() ? "" : ", ") + std::to_string(n) + " " + what;
+  };
+  add(selfIntersecting, "self-intersecting triangles");
+  add(flipped, "flipped triangles");
+  if (slivers > 0)
+    out += (out.empty() ? "" : ", ") + std::to_string(slivers) + " triangles of radius ratio below " +
+           std::to_string(floor).substr(0, 4) + " (min " + std::to_string(minRadiusRatio).substr(0, 6) + ")";
+  return out;
+}
+
+SurfaceFolds surfaceFolds(const TriangleMesh& mesh, const TriangleMesh* reference, double floor)
+{
+  SurfaceFolds out;
+  out.floor = floor;
+  if (mesh.F.rows() == 0)
+    return out;
+  const Eigen::VectorXd q = radiusRatios(mesh);
+  out.minRadiusRatio = q.minCoeff();
+  out.slivers = static_cast<int>((q.array() < floor).count());
+  if (reference && reference->F.rows() == mesh.F.rows())
+    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+      out.flipped += normal(mesh, f).dot(normal(*reference, f)) < 0;
+  out.selfIntersecting = selfIntersectingTriangles(mesh);
+  return out;
+}
+
+} // namespace tagmesh
