@@ -2,13 +2,13 @@
 
 #include "tagmesh/segmentation/Error.h"
 
+#include "CgalSurfaceMesh.h"
+
 #include <Eigen/Geometry>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
-#include <CGAL/Surface_mesh.h>
 
 #include <cmath>
 #include <vector>
@@ -16,22 +16,8 @@
 namespace tagmesh {
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using Mesh = cgal::SurfaceMesh;
 namespace PMP = CGAL::Polygon_mesh_processing;
-
-Mesh toCgal(const TriangleMesh& m)
-{
-  Mesh out;
-  std::vector<Mesh::Vertex_index> v;
-  v.reserve(m.V.rows());
-  for (Eigen::Index i = 0; i < m.V.rows(); ++i)
-    v.push_back(out.add_vertex(Kernel::Point_3(m.V(i, 0), m.V(i, 1), m.V(i, 2))));
-  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
-    if (out.add_face(v[m.F(f, 0)], v[m.F(f, 1)], v[m.F(f, 2)]) == Mesh::null_face())
-      throw Error("remeshing: triangle " + std::to_string(f) + " makes the surface non-manifold");
-  return out;
-}
 
 TriangleMesh fromCgal(const Mesh& m)
 {
@@ -82,7 +68,7 @@ TriangleMesh isotropicRemesh(const TriangleMesh& mesh, const RemeshOptions& o)
                       .norm();
   // A closed surface of V vertices has about 2V triangles; equilateral of edge e: area sqrt(3)/4 e^2.
   double edge = std::sqrt(2.0 * area / (std::sqrt(3.0) * o.targetVertices));
-  Mesh m = toCgal(mesh);
+  Mesh m = cgal::toSurfaceMesh(mesh, "remeshing");
   remesh(m, edge, o);
   // Correct the edge length for the count reached and remesh the result again (cheap now),
   // until within 3 % of the target (at most three corrections).

@@ -43,8 +43,11 @@ Eigen::Vector3d vertexNormal(const TriangleMesh& m, const MeshConnectivity& c, i
 } // namespace
 
 SliverRelaxation relaxSlivers(const TriangleMesh& mesh, const MeshConnectivity& c, const std::optional<Plane>& limit,
-                              const SliverRelaxationOptions& o)
+                              const SliverRelaxationOptions& o, const std::vector<int>& fixed)
 {
+  std::vector<char> held(mesh.V.rows(), 0);
+  for (int v : fixed)
+    held[v] = 1;
   TriangleMesh m = mesh;
   SliverRelaxation out;
   std::set<int> moved;
@@ -54,6 +57,8 @@ SliverRelaxation relaxSlivers(const TriangleMesh& mesh, const MeshConnectivity& 
       break;
     Eigen::MatrixX3d next = m.V;
     for (int v : verts) {
+      if (held[v])
+        continue;
       Eigen::Vector3d centre = Eigen::Vector3d::Zero();
       for (int k = c.ringStart[v]; k < c.ringStart[v + 1]; ++k)
         centre += m.V.row(c.ring[k]).transpose();

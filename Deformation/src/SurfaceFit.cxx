@@ -149,7 +149,14 @@ SurfaceFit fitSurface(const PreparedModel& pm, const std::vector<SurfacePoint>& 
     fit.fitted = laplacianSurfaceOptimization(fit.lsd, pm.connectivity, hard, targets(rows, Eigen::all), o.pass2);
   }
   if (o.relaxSlivers) {
-    const SliverRelaxation r = relaxSlivers(fit.fitted, *pm.connectivity, base, o.slivers);
+    std::vector<int> carriers; // the landmarks' vertices stay: the landmarks are met as before
+    for (const SurfacePoint& p : fit.landmarks)
+      if (p.triangle < 0)
+        carriers.push_back(p.vertex);
+      else
+        for (int j = 0; j < 3; ++j)
+          carriers.push_back(fit.fitted.F(p.triangle, j));
+    const SliverRelaxation r = relaxSlivers(fit.fitted, *pm.connectivity, base, o.slivers, carriers);
     fit.fitted.V = r.V;
     fit.relaxedVertices = r.movedVertices;
     fit.relaxedMaxMove = r.maxMove;

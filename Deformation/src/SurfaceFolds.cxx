@@ -3,9 +3,9 @@
 #include "tagmesh/deformation/TriangleQuality.h"
 #include "tagmesh/segmentation/Error.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include "CgalSurfaceMesh.h"
+
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
-#include <CGAL/Surface_mesh.h>
 
 #include <Eigen/Geometry>
 
@@ -17,8 +17,7 @@
 namespace tagmesh {
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using Mesh = cgal::SurfaceMesh;
 
 Eigen::Vector3d normal(const TriangleMesh& m, Eigen::Index f)
 {
@@ -28,14 +27,7 @@ Eigen::Vector3d normal(const TriangleMesh& m, Eigen::Index f)
 
 int selfIntersectingTriangles(const TriangleMesh& m)
 {
-  Mesh cg;
-  std::vector<Mesh::Vertex_index> v;
-  v.reserve(m.V.rows());
-  for (Eigen::Index i = 0; i < m.V.rows(); ++i)
-    v.push_back(cg.add_vertex(Kernel::Point_3(m.V(i, 0), m.V(i, 1), m.V(i, 2))));
-  for (Eigen::Index f = 0; f < m.F.rows(); ++f)
-    if (cg.add_face(v[m.F(f, 0)], v[m.F(f, 1)], v[m.F(f, 2)]) == Mesh::null_face())
-      throw Error("fold check: triangle " + std::to_string(f) + " makes the surface non-manifold");
+  const Mesh cg = cgal::toSurfaceMesh(m, "fold check");
   std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
   CGAL::Polygon_mesh_processing::self_intersections(faces(cg), cg, std::back_inserter(pairs));
   std::set<Mesh::Face_index> crossing;

@@ -4,13 +4,13 @@
 #include "tagmesh/deformation/TetComponents.h"
 #include "tagmesh/segmentation/Error.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
 #include <CGAL/Mesh_criteria_3.h>
 #include <CGAL/Mesh_triangulation_3.h>
 #include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/make_mesh_3.h>
+
+#include "CgalSurfaceMesh.h"
 
 #include <Eigen/Geometry>
 
@@ -20,8 +20,8 @@
 namespace tagmesh {
 namespace {
 
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Surface = CGAL::Surface_mesh<K::Point_3>;
+using K = cgal::Kernel;
+using Surface = cgal::SurfaceMesh;
 using Domain = CGAL::Polyhedral_mesh_domain_with_features_3<K, Surface>;
 using Tr = CGAL::Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Sequential_tag>::type;
 using C3t3 = CGAL::Mesh_complex_3_in_triangulation_3<Tr, Domain::Corner_index, Domain::Curve_index>;
@@ -38,12 +38,7 @@ TetMesh tetrahedralize(const TriangleMesh& surface, const TetMeshOptions& o)
   if (!topo.closedManifold())
     throw Error("tet meshing: the surface is not a closed manifold (" + std::to_string(topo.boundaryEdges) +
                 " boundary, " + std::to_string(topo.nonManifoldEdges) + " non-manifold edges)");
-  Surface sm;
-  std::vector<Surface::Vertex_index> v;
-  for (Eigen::Index i = 0; i < surface.V.rows(); ++i)
-    v.push_back(sm.add_vertex(K::Point_3(surface.V(i, 0), surface.V(i, 1), surface.V(i, 2))));
-  for (Eigen::Index f = 0; f < surface.F.rows(); ++f)
-    sm.add_face(v[surface.F(f, 0)], v[surface.F(f, 1)], v[surface.F(f, 2)]);
+  const Surface sm = cgal::toSurfaceMesh(surface, "tet meshing");
   Domain domain(sm);
   domain.detect_features(o.featureAngle);
   namespace p = CGAL::parameters;

@@ -47,12 +47,35 @@ TEST(FitCommand, TrueContoursFitTheTrueSurface)
     EXPECT_TRUE(fs::exists(out / f)) << f;
   const auto s = readJson(out / "summary.json");
   EXPECT_EQ(s["landmarks"], 7 * 2 * 16 + 2 * 2 * 12); // no apex landmarks by default
-  EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 0.1);
-  EXPECT_LE(s["distance_to_truth_mm"]["mean"].get<double>(), 0.7);
+  // Soft landmarks: the surface passes near them, not through them (measured 0.08 / 1.03 mm).
+  EXPECT_LE(s["landmark_residual_mm"]["mean"].get<double>(), 0.2);
+  EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 1.5);
+  EXPECT_LE(s["distance_to_truth_mm"]["mean"].get<double>(), 0.15); // measured 0.077
   EXPECT_LE(s["distance_to_truth_mm"]["hausdorff"].get<double>(), 3.0);
   EXPECT_GE(s["quality"]["mean"].get<double>(), 0.9);
   EXPECT_GT(s["quality"]["mean"].get<double>(), s["tps"]["quality"]["mean"].get<double>());
   EXPECT_EQ(readTriangleMesh(out / "fitted.vtp").V.rows(), s["model"]["fitted_vertices"].get<long>());
+  // Fold-free, sliver-free, and true contours need no slice correction.
+  EXPECT_EQ(s["folds"]["fitted"]["self_intersecting_triangles"], 0);
+  EXPECT_EQ(s["folds"]["fitted"]["flipped_triangles"], 0);
+  EXPECT_GE(s["quality"]["min"].get<double>(), 0.2);
+  EXPECT_LT(s["slice_correction"]["largest_shift_mm"].get<double>(), 0.3);
+  EXPECT_LT(s["slice_correction"]["rms_after_mm"].get<double>(), 0.1);
+
+  // --exact: the paper's interpolation, every landmark met.
+  const fs::path exact = test::tempDir("fit-contours-exact");
+  const auto re = test::runTagmesh("fit --contours " + (kData / "study/truth/contours.csv").string() + " --truth " +
+                                   (kData / "study/truth/surface_f00.vtp").string() + " --exact --no-fem -o " +
+                                   exact.string());
+  ASSERT_EQ(re.exitCode, 0) << re.err;
+  const auto se = readJson(exact / "summary.json");
+  EXPECT_LE(se["landmark_residual_mm"]["max"].get<double>(), 0.1);
+  EXPECT_GE(se["landmark_weight"].get<double>(), 10.0); // 100, or 30 and 10 where a landmark triangle is a sliver
+  EXPECT_FALSE(se.contains("slice_correction"));
+  const auto both = test::runTagmesh("fit --contours " + (kData / "study/truth/contours.csv").string() +
+                                     " --exact --landmark-weight 3 --no-fem -o " + (exact / "x").string());
+  EXPECT_EQ(both.exitCode, 2);
+  EXPECT_NE(both.err.find("--exact"), std::string::npos) << both.err;
 }
 
 TEST(FitCommand, DemoSegmentsAndFitsExampleData)
@@ -64,18 +87,21 @@ TEST(FitCommand, DemoSegmentsAndFitsExampleData)
   const auto s = readJson(out / "summary.json");
   EXPECT_LE(s["distance_to_truth_mm"]["mean"].get<double>(), 0.7);
   EXPECT_LE(s["distance_to_truth_mm"]["hausdorff"].get<double>(), 3.0);
-  EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 0.1);
+  EXPECT_LE(s["landmark_residual_mm"]["mean"].get<double>(), 0.3); // soft: measured 0.15
+  EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 1.5);  // measured 0.99
   EXPECT_GE(s["quality"]["mean"].get<double>(), 0.9);
+  EXPECT_GE(s["quality"]["min"].get<double>(), 0.2); // measured 0.62 (0.009 before the sliver relaxation)
   EXPECT_GT(s["quality"]["mean"].get<double>(), s["tps"]["quality"]["mean"].get<double>());
+  EXPECT_EQ(s["folds"]["fitted"]["self_intersecting_triangles"], 0); // 6 before the fold check
   // The base-plane limit held part of the base rim, the landmarks slid, the cuts by the slice
-  // planes were pulled onto the contours (closer to them than TPS's: measured 0.08 against
-  // 0.14 mm), and the fit is closer to the truth than TPS (measured 0.299 / 2.30 mm against
-  // 0.320 / 2.39 mm).
+  // planes were pulled towards the contours (soft landmarks let the surface smooth what the
+  // segmentation's contours disagree on: measured 0.13 mm from them, TPS 0.10), and the fit is
+  // closer to the truth than TPS (measured 0.270 / 1.93 mm against 0.317 / 2.47 mm; 0.299 /
+  // 2.30 mm with landmarks interpolated).
   EXPECT_GT(s["base_limited_vertices"].get<int>(), 0);
   EXPECT_GT(s["landmark_slide_mm"].get<double>(), 0.05);
   EXPECT_GT(s["contour_points"].get<int>(), 1000);
-  EXPECT_LT(s["contour_distance_mm"]["mean"].get<double>(),
-            0.7 * s["tps"]["contour_distance_mm"]["mean"].get<double>());
+  EXPECT_LT(s["contour_distance_mm"]["mean"].get<double>(), 0.2);
   EXPECT_LT(s["distance_to_truth_mm"]["mean"].get<double>(), s["tps"]["distance_to_truth_mm"]["mean"].get<double>());
   EXPECT_LT(s["distance_to_truth_mm"]["hausdorff"].get<double>(), s["tps"]["distance_to_truth_mm"]["hausdorff"].get<double>());
   EXPECT_TRUE(fs::exists(out / "contours.csv"));
@@ -110,27 +136,29 @@ TEST(FitCommand, DemoSegmentsAndFitsExampleData)
   const auto sd = readJson(dense / "summary.json");
   EXPECT_GT(sd["landmarks_left_out"].size(), 0u);
   EXPECT_LE(sd["distance_to_truth_mm"]["hausdorff"].get<double>(), 3.0);
-  EXPECT_LE(sd["landmark_residual_mm"]["max"].get<double>(), 0.1);
+  EXPECT_LE(sd["landmark_residual_mm"]["max"].get<double>(), 1.5);
+}
 
-  // The original method's model on the same segmented contours: the same bounds (measured
-  // 0.403 / 2.95 mm, quality 0.918), and better than TPS on all three (0.608 / 5.52 mm, 0.888).
+TEST(FitCommand, TheOriginalMethodsModelFoldsAndIsRefused)
+{
+  // LV_boundary.vtk's fit to ExampleData, true or segmented contours, with every option:
+  // a crumpled seam of 35-95 triangles turned over along one side from base to apex (seen
+  // by the fold check since this stop; the surface shipped before at 0.23 mm from the truth).
+  // Softer landmarks do not unfold it and leave the data (2.3 mm at weight 0.03). The fit
+  // says so in one line and writes nothing.
   const fs::path paper = fs::path(TAGMESH_SHARED_DATA_DIR) / "LV_boundary.vtk";
   if (!fs::exists(paper))
     GTEST_SKIP() << paper << " is absent (../shared/data is not part of a user's clone)";
-  const fs::path lvb = test::tempDir("demo-lv-boundary");
-  const auto rl = test::runTagmesh("fit --contours " + (out / "contours.csv").string() + " --truth " +
-                                   (kData / "study/truth/surface_f00.vtp").string() + " --model " + paper.string() +
-                                   " --no-fem -o " + lvb.string());
-  ASSERT_EQ(rl.exitCode, 0) << rl.err;
-  const auto sl = readJson(lvb / "summary.json");
-  EXPECT_LE(sl["distance_to_truth_mm"]["mean"].get<double>(), 0.7);
-  EXPECT_LE(sl["distance_to_truth_mm"]["hausdorff"].get<double>(), 3.0);
-  EXPECT_LE(sl["landmark_residual_mm"]["max"].get<double>(), 0.1);
-  EXPECT_GE(sl["quality"]["mean"].get<double>(), 0.9);
-  EXPECT_GT(sl["quality"]["mean"].get<double>(), sl["tps"]["quality"]["mean"].get<double>());
-  EXPECT_LT(sl["distance_to_truth_mm"]["mean"].get<double>(), sl["tps"]["distance_to_truth_mm"]["mean"].get<double>());
-  EXPECT_LT(sl["distance_to_truth_mm"]["hausdorff"].get<double>(),
-            sl["tps"]["distance_to_truth_mm"]["hausdorff"].get<double>());
+  for (const std::string options : {"", " --exact", " --no-base-limit --no-sliding"}) {
+    const fs::path lvb = test::tempDir("fit-lv-boundary");
+    const auto rl = test::runTagmesh("fit --contours " + (kData / "study/truth/contours.csv").string() + " --model " +
+                                     paper.string() + options + " --no-fem -o " + lvb.string());
+    EXPECT_EQ(rl.exitCode, 2) << options;
+    EXPECT_NE(rl.err.find("fold-free"), std::string::npos) << rl.err;
+    EXPECT_NE(rl.err.find("flipped triangles"), std::string::npos) << rl.err;
+    EXPECT_EQ(std::count(rl.err.begin(), rl.err.end(), '\n'), 1) << rl.err;
+    EXPECT_FALSE(fs::exists(lvb)) << options;
+  }
 }
 
 TEST(FitCommand, FailureInALateStageLeavesNoOutput)
@@ -155,63 +183,6 @@ TEST(FitCommand, FailureInALateStageLeavesNoOutput)
   const auto both = test::runTagmesh("fit " + (kData / "study").string() + " --contours x.csv -o " + out.string());
   EXPECT_EQ(both.exitCode, 2);
   EXPECT_NE(both.err.find("either a study or --contours"), std::string::npos) << both.err;
-}
-
-TEST(FitCommand, TheOriginalMethodsModelFits)
-{
-  const fs::path model = fs::path(TAGMESH_SHARED_DATA_DIR) / "LV_boundary.vtk";
-  if (!fs::exists(model))
-    GTEST_SKIP() << model << " is absent (../shared/data is not part of a user's clone)";
-  const fs::path out = test::tempDir("fit-paper-model"), free = test::tempDir("fit-paper-model-free");
-  const std::string args = "fit --contours " + (kData / "study/truth/contours.csv").string() + " --truth " +
-                           (kData / "study/truth/surface_f00.vtp").string() + " --model " + model.string() + " --no-fem";
-  const auto r = test::runTagmesh(args + " -o " + out.string());
-  ASSERT_EQ(r.exitCode, 0) << r.err;
-  const auto s = readJson(out / "summary.json");
-  EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 0.1);
-  EXPECT_LE(s["distance_to_truth_mm"]["mean"].get<double>(), 0.7);
-  // Its slanted base rises between the LA planes: the base-plane limit holds it; its pairs
-  // are far off along the surface: sliding takes the shear out; between the landmarks its cuts
-  // stray from the contours: attraction pulls them on. They make the fit closer than TPS and
-  // than the fit without them (measured 0.23 / 3.1 mm, quality 0.92, against TPS 0.47 / 4.2 mm,
-  // 0.88; 0.34 / 4.5 mm, 0.86 without the limit and sliding; 0.35 / 3.6 mm and contour
-  // distance 0.20 mm instead of 0.03 mm without attraction).
-  const double mean = s["distance_to_truth_mm"]["mean"].get<double>(),
-               hausdorff = s["distance_to_truth_mm"]["hausdorff"].get<double>(),
-               quality = s["quality"]["mean"].get<double>();
-  EXPECT_GT(s["base_limited_vertices"].get<int>(), 0);
-  // Its one valence-3 vertex, a spike 2.9 mm off its neighbours' plane, is taken out.
-  EXPECT_EQ(s["model"]["valence3_removed"].get<int>(), 1);
-  EXPECT_EQ(s["model"]["fitted_vertices"].get<int>(), s["model"]["vertices"].get<int>() - 1);
-  EXPECT_LT(mean, s["tps"]["distance_to_truth_mm"]["mean"].get<double>());
-  EXPECT_LT(hausdorff, s["tps"]["distance_to_truth_mm"]["hausdorff"].get<double>());
-  EXPECT_GE(quality, 0.9);
-  EXPECT_GT(quality, s["tps"]["quality"]["mean"].get<double>());
-  const auto rf = test::runTagmesh(args + " --no-base-limit --no-sliding -o " + free.string());
-  ASSERT_EQ(rf.exitCode, 0) << rf.err;
-  const auto sf = readJson(free / "summary.json");
-  EXPECT_EQ(sf["base_limited_vertices"].get<int>(), 0);
-  EXPECT_EQ(sf["landmark_slide_mm"].get<double>(), 0.0);
-  EXPECT_LT(hausdorff, sf["distance_to_truth_mm"]["hausdorff"].get<double>() - 0.5);
-  EXPECT_LT(mean, sf["distance_to_truth_mm"]["mean"].get<double>() - 0.05);
-  EXPECT_GT(quality, sf["quality"]["mean"].get<double>() + 0.05);
-  const fs::path plain = test::tempDir("fit-paper-model-no-attraction");
-  const auto rp = test::runTagmesh(args + " --contour-rounds 0 -o " + plain.string());
-  ASSERT_EQ(rp.exitCode, 0) << rp.err;
-  const auto sp = readJson(plain / "summary.json");
-  EXPECT_EQ(sp["contour_points"].get<int>(), 0);
-  EXPECT_LT(mean, sp["distance_to_truth_mm"]["mean"].get<double>() - 0.05);
-  EXPECT_LT(hausdorff, sp["distance_to_truth_mm"]["hausdorff"].get<double>());
-  EXPECT_LT(s["contour_distance_mm"]["mean"].get<double>(), 0.5 * sp["contour_distance_mm"]["mean"].get<double>());
-  // Beyond the last SA slice this model's cavity is narrower than the subject's: the apical
-  // rings through the LA curves widen it (measured mean 0.197 mm against 0.235 mm without).
-  EXPECT_GT(s["apical_rings"].get<int>(), 0);
-  const fs::path noRings = test::tempDir("fit-paper-model-no-rings");
-  const auto rr = test::runTagmesh(args + " --no-apical-rings -o " + noRings.string());
-  ASSERT_EQ(rr.exitCode, 0) << rr.err;
-  const auto sr = readJson(noRings / "summary.json");
-  EXPECT_EQ(sr["apical_rings"].get<int>(), 0);
-  EXPECT_LT(mean, sr["distance_to_truth_mm"]["mean"].get<double>() - 0.02);
 }
 
 TEST(FitCommand, ContoursFromAnotherToolWithAMapping)
@@ -244,7 +215,7 @@ TEST(FitCommand, ContoursFromAnotherToolWithAMapping)
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto s = readJson(out / "summary.json");
   EXPECT_EQ(s["landmarks"], 7 * 2 * 16 + 2 * 2 * 12);
-  EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 0.1);
+  EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 1.5);
   const auto bad = test::runTagmesh("fit --contours " + (dir / "contours.tsv").string() + " --no-fem -o " +
                                     (dir / "out2").string());
   EXPECT_EQ(bad.exitCode, 2);

@@ -4,11 +4,13 @@
 // (tangential relaxation), a few steps, until no triangle is below the floor. Where the
 // base-plane limit flattened the wall onto the base, LSD leaves nearly collinear triangles
 // (radius ratio 0.002 on a phantom fit); relaxation moves those vertices a fraction of an
-// edge along the surface. With a plane, no vertex is moved beyond it.
+// edge along the surface. With a plane, no vertex is moved beyond it; `fixed` vertices (those
+// carrying the landmarks) stay where they are, so the landmarks are met as before.
 #include "tagmesh/deformation/BasePlaneLimit.h"
 #include "tagmesh/deformation/MeshConnectivity.h"
 
 #include <optional>
+#include <vector>
 
 namespace tagmesh {
 
@@ -28,6 +30,6 @@ struct SliverRelaxation {
 
 SliverRelaxation relaxSlivers(const TriangleMesh& mesh, const MeshConnectivity& connectivity,
                               const std::optional<Plane>& limit = std::nullopt,
-                              const SliverRelaxationOptions& options = {});
+                              const SliverRelaxationOptions& options = {}, const std::vector<int>& fixed = {});
 
 } // namespace tagmesh
