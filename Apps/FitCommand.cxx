@@ -43,6 +43,16 @@ void printFitSummary(const nlohmann::json& s, const std::string& out)
   if (!s["landmarks_left_out"].empty())
     std::cout << "  " << s["landmarks_left_out"].size()
               << " landmarks left out: each contradicts a nearer one (listed in summary.json)\n";
+  if (s.contains("cross_validation")) {
+    const auto& o = s["cross_validation"]["overall"];
+    auto line = [&](const char* m) {
+      return o[m].contains("mean") ? formatNumber(o[m]["mean"].get<double>(), 3) + " / " +
+                                         formatNumber(o[m]["p95"].get<double>(), 2) + " mm"
+                                   : std::string("none");
+    };
+    std::cout << "  each SA slice left out, its contours to the fit (mean / p95): " << line("fit") << " (TPS "
+              << line("tps") << ", exact " << line("exact") << ")\n";
+  }
   if (s.contains("distance_to_truth_mm")) {
     const auto& d = s["distance_to_truth_mm"];
     const auto& b = s["tps"]["distance_to_truth_mm"];
@@ -145,6 +155,8 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
       ->check(CLI::Range(0.01, 5.0))
       ->capture_default_str();
   cmd->add_flag("--no-fem", a->noFem, "Do not build the tetrahedral FEM mesh");
+  cmd->add_flag("--cross-validate", a->request.crossValidate,
+                "Leave each SA slice out in turn: its contours' distance to that fit, TPS and the exact fit");
   cmd->add_flag("--use-unsure-slices", a->request.useUnsureSlices,
                 "Fit the slices the segmentation is unsure of too (default: left out, named in the summary)");
   cmd->add_flag("--json", a->json, "Print the summary as JSON");

@@ -1,4 +1,6 @@
 #include "FitPipeline.h"
+#include "SliceFit.h"
+#include "CrossValidation.h"
 #include "SliceConfidenceJson.h"
 #include "HtmlReport.h"
 #include "MeshViews.h"
@@ -35,28 +37,6 @@
 namespace tagmesh::app {
 namespace {
 
-/// The image landmarks at both ends of every long-axis contour: the base ends.
-Eigen::MatrixX3d longAxisBaseEnds(const LandmarkSet& lm)
-{
-  std::map<std::pair<std::string, std::string>, std::pair<int, int>> range; // (slice, label) -> first, last index
-  for (const LandmarkPair& p : lm.pairs)
-    if ((p.label == "LA/endo" || p.label == "LA/epi") && p.index >= 0) {
-      auto it = range.emplace(std::make_pair(p.slice, p.label), std::make_pair(p.index, p.index)).first;
-      it->second.first = std::min(it->second.first, p.index);
-      it->second.second = std::max(it->second.second, p.index);
-    }
-  std::vector<Eigen::Vector3d> ends;
-  for (const LandmarkPair& p : lm.pairs) {
-    const auto it = range.find({p.slice, p.label});
-    if (it != range.end() && (p.index == it->second.first || p.index == it->second.second))
-      ends.push_back(p.image);
-  }
-  Eigen::MatrixX3d E(static_cast<Eigen::Index>(ends.size()), 3);
-  for (std::size_t i = 0; i < ends.size(); ++i)
-    E.row(static_cast<Eigen::Index>(i)) = ends[i].transpose();
-  return E;
-}
-
 /// Takes the unsure slices' contours and markers out of the fit (marking each "used": false);
 /// refuses when no contour is left.
 void leaveOutUnsureSlices(nlohmann::json& unsure, std::vector<ContourPoint>& contours, std::vector<MarkerPoint>& markers)
@@ -74,23 +54,6 @@ void leaveOutUnsureSlices(nlohmann::json& unsure, std::vector<ContourPoint>& con
   if (contours.empty())
     throw Error("fit: the segmentation is unsure of every slice with contours (" + unsureSlicesText(unsure) +
                 "); check segment's pictures, or pass --use-unsure-slices to fit them anyway");
-}
-
-/// The slices' contours with their planes, for contour attraction and its measure.
-std::vector<PlaneContours> toPlaneContours(const std::vector<SliceContours>& slices)
-{
-  std::vector<PlaneContours> out;
-  for (const SliceContours& s : slices) {
-    PlaneContours p;
-    p.slice = s.slice;
-    p.plane.point = s.planePoint;
-    p.plane.normal = s.normal;
-    p.endo = s.endo;
-    p.epi = s.epi;
-    p.closed = s.closed();
-    out.push_back(std::move(p));
-  }
-  return out;
 }
 
 /// How far a surface's cuts by the slice planes lie from the slices' contours.
@@ -303,71 +266,35 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   // Landmarks.
   report(0.7, "landmarks");
   t = std::chrono::steady_clock::now();
-  std::vector<SliceContours> slices = groupSliceContours(contours, frame, r.columns.roles);
+  const std::vector<SliceContours> given = groupSliceContours(contours, frame, r.columns.roles);
+  std::vector<SliceContours> slices = given, reference = given;
   for (SliceContours& s : slices)
     for (Eigen::MatrixX3d* c : {&s.endo, &s.epi})
       *c = smoothContour(*c, s.closed(), r.contourSmoothing);
   if (r.sliceCorrection) {
     const SliceAlignment a = estimateSliceShifts(slices, r.alignment);
     slices = shiftSlices(slices, a);
+    reference = shiftSlices(given, a);
     summary["slice_correction"] = sliceCorrectionJson(a);
   }
-  LandmarkSet lm = pairLandmarks(slices, model.V, model.F, r.landmarks);
+  const double contoursSeconds = since(t); // smoothing and slice correction
+  const PreparedModel prepared = prepareSurfaceFit(model, r.fit);
+  report(0.75, "deformation");
+  const SliceFit sf = fitSlices(slices, prepared, r);
+  const LandmarkSet& lm = sf.landmarks;
+  const EmbeddedLandmarks& emb = sf.embedded;
   summary["slices_paired_inside_model_base"] = nlohmann::json::array();
   for (const PlaneCorrespondence& pc : lm.planes)
     if (pc.movedInsideBase)
       summary["slices_paired_inside_model_base"].push_back(
           {{"slice", pc.slice}, {"relative_position", pc.relativePosition}});
-  // Pairs that contradict a nearer one (SA and LA samples where the contours cross) are left
-  // out of the fit and of TPS, and listed.
-  {
-    const std::vector<Contradiction> bad = contradictingLandmarks(lm.pairs, meanEdgeLength(model));
-    std::vector<char> drop(lm.pairs.size(), 0);
-    nlohmann::json list = nlohmann::json::array();
-    for (const Contradiction& c : bad) {
-      drop[c.dropped] = 1;
-      const LandmarkPair &d = lm.pairs[c.dropped], &k = lm.pairs[c.kept];
-      list.push_back({{"id", d.id}, {"label", d.label}, {"slice", d.slice}, {"index", d.index}, {"contradicts_id", k.id},
-                      {"model_distance_mm", c.modelDistance}, {"image_distance_mm", c.imageDistance}});
-    }
-    std::vector<LandmarkPair> kept;
-    for (std::size_t i = 0; i < lm.pairs.size(); ++i)
-      if (!drop[i])
-        kept.push_back(lm.pairs[i]);
-    lm.pairs = std::move(kept);
-    summary["landmarks_left_out"] = list;
-  }
+  summary["landmarks_left_out"] = sf.leftOut;
   writeLandmarks(lm.pairs, stage.path("landmarks.csv"));
   writeLandmarkPointSets(lm.pairs, stage.path("landmarks_image.vtp"), stage.path("landmarks_model.vtp"));
-  const EmbeddedLandmarks emb = embedLandmarks(lm.pairs, model, "landmarks", 1e-6);
-  seconds["landmarks"] = since(t);
+  seconds["landmarks"] = contoursSeconds + sf.secondsLandmarks;
   summary["landmarks"] = lm.pairs.size();
-
-  // The 4-filter framework.
-  report(0.75, "deformation");
-  std::optional<Plane> base;
-  if (r.baseLimit) {
-    const Eigen::MatrixX3d ends = longAxisBaseEnds(lm);
-    if (ends.rows() >= 3)
-      base = basePlaneThrough(ends, lm.imageFrame.axis, emb.image);
-  }
-  const std::vector<PlaneContours> planeContours = toPlaneContours(slices);
-  // Contour attraction pulls towards the slices' contours and, beyond the last SA slice, the
-  // apical rings through the LA curves (estimates: trusted to within their tolerance).
-  // Attraction leaves the LA epicardial tips out: they lie beyond the apex, as the LA apex
-  // landmarks do.
-  std::vector<PlaneContours> attractPlanes = withoutEpicardialTips(planeContours, lm.imageFrame.axis, r.epiTipCut);
-  int rings = 0;
-  if (r.apicalRings) {
-    for (PlaneContours& ring : toPlaneContours(apicalRings(slices, lm.imageFrame, r.rings))) {
-      ring.tolerance = r.ringTolerance;
-      attractPlanes.push_back(std::move(ring));
-      ++rings;
-    }
-  }
-  summary["apical_rings"] = rings;
-  const PreparedModel prepared = prepareSurfaceFit(model, r.fit);
-  const FoldFreeFit checked = fitSurfaceFoldFree(prepared, emb.model, emb.image, r.fit, base, attractPlanes);
+  summary["apical_rings"] = sf.rings;
+  const FoldFreeFit& checked = sf.checked;
   const SurfaceFit& fit = checked.fit;
   summary["landmark_weight"] = checked.attempts.back().weight;
   summary["folds"]["fitted"] = foldsJson(checked.attempts.back().folds);
@@ -391,17 +318,23 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   const Eigen::VectorXd res = (surfacePointPositions(fit.landmarks, fit.fitted) - emb.image).rowwise().norm();
   summary["landmark_residual_mm"] = {{"mean", res.mean()}, {"max", res.maxCoeff()}};
   summary["quality"] = qualityJson(fit.fitted);
-  summary["contour_distance_mm"] = contourDistanceJson(fit.fitted, planeContours);
+  summary["contour_distance_mm"] = contourDistanceJson(fit.fitted, sf.planeContours);
 
   // The baseline: thin-plate spline of the input model through the same landmarks.
   report(0.85, "thin-plate-spline baseline");
   t = std::chrono::steady_clock::now();
-  const std::vector<SurfacePoint> onInput = embedOnSurface(surfacePointPositions(emb.model, model), input);
-  const TriangleMesh tps = thinPlateSplineWarp(input, surfacePointPositions(onInput, input), emb.image);
+  const TriangleMesh tps = tpsBaseline(sf, model, input);
   seconds["tps"] = since(t);
   writeTriangleMesh(tps, stage.path("tps.vtp"));
-  summary["tps"] = {{"quality", qualityJson(tps)}, {"contour_distance_mm", contourDistanceJson(tps, planeContours)},
+  summary["tps"] = {{"quality", qualityJson(tps)}, {"contour_distance_mm", contourDistanceJson(tps, sf.planeContours)},
                     {"folds", foldsJson(surfaceFolds(tps, &input))}};
+
+  if (r.crossValidate) {
+    t = std::chrono::steady_clock::now();
+    summary["cross_validation"] = crossValidate({slices, reference, given}, prepared, input, r,
+                                                [&](double f) { report(0.85 + 0.03 * f, "cross-validation"); });
+    seconds["cross_validation"] = since(t);
+  }
 
   // The fitted surface's own LV frame: the FEM surfaces and the report's cameras use it.
   const LVFrame fittedFrame = modelLVFrame(fit.fitted.V, fit.fitted.F);

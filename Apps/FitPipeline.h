@@ -70,6 +70,9 @@ struct FitRequest {
   /// mm of each LA epicardial curve's apical tip left out of contour attraction (0: none).
   double epiTipCut = 3.0;
   bool fem = true;                ///< tetrahedra, .vtu, .feb and the markers embedded in them
+  /// Leave each SA slice out in turn and measure its contours against that fit, TPS and the
+  /// exact fit (CrossValidation.h): `cross_validation` in the summary and the report.
+  bool crossValidate = false;
   TetMeshOptions tets;
 };
 

@@ -110,7 +110,34 @@ void writeHtmlReport(const ReportContent& c, const std::filesystem::path& html)
       h << row("markers in the FEM mesh", std::to_string(f["markers"]["inside_tets"].get<long>()) + " of " +
                                               std::to_string(f["markers"]["ids"].get<long>()) + " ids inside");
   }
-  h << "</table>\n<h2>Stage times</h2>\n<table id=\"stage-times\">\n<tr><th>stage</th><th>seconds</th></tr>\n";
+  if (s.contains("slice_correction")) {
+    const auto& c = s["slice_correction"];
+    h << row("slice shifts (breath-hold correction): largest; SA-LA crossings rms before / after (mm)",
+             number(c["largest_shift_mm"], 2) + "; " + number(c["rms_before_mm"], 2) + " / " +
+                 number(c["rms_after_mm"], 2));
+  }
+  h << row("folds of the fitted surface (self-intersecting / flipped triangles), landmark weight",
+           std::to_string(s["folds"]["fitted"]["self_intersecting_triangles"].get<int>()) + " / " +
+               std::to_string(s["folds"]["fitted"]["flipped_triangles"].get<int>()) + ", " +
+               number(s["landmark_weight"], 3));
+  h << "</table>\n";
+  if (s.contains("cross_validation")) {
+    // Each SA slice left out of the fit: how far its contours lie from that fit.
+    h << "<h2>Cross-validation</h2>\n<p>Each SA slice left out of the fit in turn; the distance of its contour "
+         "points to that fit (mm).</p>\n<table id=\"cross-validation\">\n<tr><th>slice left out</th>"
+         "<th>fit: mean / p95 / max</th><th>TPS</th><th>exact fit</th></tr>\n";
+    auto cell = [&](const nlohmann::json& m) {
+      return m.contains("mean") ? number(m["mean"], 3) + " / " + number(m["p95"], 2) + " / " + number(m["max"], 2)
+                                : escape(m.value("refused", std::string("none")));
+    };
+    for (const auto& r : s["cross_validation"]["slices"])
+      h << "<tr><td>" << escape(r["slice"].get<std::string>()) << "</td><td>" << cell(r["fit"]) << "</td><td>"
+        << cell(r["tps"]) << "</td><td>" << cell(r["exact"]) << "</td></tr>\n";
+    const auto& o = s["cross_validation"]["overall"];
+    h << "<tr><th>all</th><th>" << cell(o["fit"]) << "</th><th>" << cell(o["tps"]) << "</th><th>" << cell(o["exact"])
+      << "</th></tr>\n</table>\n";
+  }
+  h << "<h2>Stage times</h2>\n<table id=\"stage-times\">\n<tr><th>stage</th><th>seconds</th></tr>\n";
   for (const auto& [stage, t] : s["seconds"].items())
     h << "<tr><td>" << escape(stage) << "</td><td>" << number(t, 3) << "</td></tr>\n";
   h << "</table>\n<h2>Fitted surface</h2>\n";

@@ -53,7 +53,11 @@ struct Row {
   double tpsMean = NAN, tpsHausdorff = NAN, tpsQMean = NAN, tpsQMin = NAN;
   int tpsSelfIntersecting = -1;
   double weight = NAN, maxShift = 0;
+  /// With --cross-validate: held-out slices' contours to the fit, TPS and the exact fit (mean, p95).
+  double cvMean[3] = {NAN, NAN, NAN}, cvP95[3] = {NAN, NAN, NAN};
 };
+
+const char* const kCvMethods[3] = {"fit", "tps", "exact"};
 
 std::vector<std::string> split(const std::string& s)
 {
@@ -142,6 +146,14 @@ void score(const fs::path& summary, Row& r)
   r.tpsQMean = j["tps"]["quality"]["mean"];
   r.tpsQMin = j["tps"]["quality"]["min"];
   r.tpsSelfIntersecting = j["tps"]["folds"]["self_intersecting_triangles"];
+  if (j.contains("cross_validation"))
+    for (int m = 0; m < 3; ++m) {
+      const auto& o = j["cross_validation"]["overall"][kCvMethods[m]];
+      if (o.contains("mean")) {
+        r.cvMean[m] = o["mean"];
+        r.cvP95[m] = o["p95"];
+      }
+    }
 }
 
 std::vector<Row> runSubject(const Settings& s, int seed)
@@ -260,5 +272,22 @@ int main(int argc, char** argv)
   for (const Config& c : s.configs)
     summary(c.name, false);
   summary("tps", true);
+  // Leave-one-slice-out, where a configuration asked for it: medians over the subjects.
+  for (const Config& c : s.configs) {
+    std::vector<double> mean[3], p95[3];
+    for (const Row& r : rows)
+      if (r.config == c.name)
+        for (int m = 0; m < 3; ++m) {
+          mean[m].push_back(r.cvMean[m]);
+          p95[m].push_back(r.cvP95[m]);
+        }
+    if (!std::isfinite(median(mean[0])))
+      continue;
+    std::printf("\nleave-one-slice-out, %s (median over subjects of mean / p95, mm):", c.name.c_str());
+    for (int m = 0; m < 3; ++m)
+      std::printf(" %s %.3f / %.2f (worst %.3f / %.2f);", kCvMethods[m], median(mean[m]), median(p95[m]),
+                  worst(mean[m], true), worst(p95[m], true));
+    std::printf("\n");
+  }
   return 0;
 }

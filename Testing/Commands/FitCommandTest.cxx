@@ -1,6 +1,7 @@
 // `tagmesh fit` and `tagmesh demo`: every stage written, the fit scored against the phantom's
 // true surface, and a failure in a late stage that leaves nothing behind.
 #include "tagmesh/deformation/MeshIO.h"
+#include "tagmesh/segmentation/ContourTable.h"
 #include "tagmesh/segmentation/LandmarkTable.h"
 #include "tagmesh/segmentation/MarkerTable.h"
 #include "tagmesh/test/TestSupport.h"
@@ -300,4 +301,43 @@ TEST(FitCommand, UnsureSlicesAreLeftOutOfTheFitAndNamed)
     EXPECT_NE(html.find("unsure slices"), std::string::npos);
     EXPECT_NE(html.find("SA07 frame 0 (ED) - unsure"), std::string::npos);
   }
+}
+
+TEST(FitCommand, CrossValidationLeavesEachShortAxisSliceOut)
+{
+  // ExampleData's true contours: every SA slice left out in turn lies close to the fit of the
+  // others (measured 0.071 / 0.23 mm mean / p95; TPS 0.073 / 0.27, exact 0.076 / 0.32).
+  const fs::path out = test::tempDir("fit-cross-validate");
+  const std::string contours = (kData / "study/truth/contours.csv").string();
+  const auto r = test::runTagmesh("fit --contours " + contours + " --cross-validate --no-fem -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto s = readJson(out / "summary.json");
+  const auto& cv = s["cross_validation"];
+  ASSERT_EQ(cv["slices"].size(), 7u);
+  for (const auto& row : cv["slices"])
+    for (const char* m : {"fit", "tps", "exact"}) {
+      ASSERT_TRUE(row[m].contains("mean")) << row.dump();
+      EXPECT_GT(row[m]["points"].get<int>(), 50) << row.dump();
+      EXPECT_LE(row[m]["mean"].get<double>(), row[m]["p95"].get<double>());
+      EXPECT_LE(row[m]["p95"].get<double>(), row[m]["max"].get<double>());
+    }
+  EXPECT_LE(cv["overall"]["fit"]["mean"].get<double>(), 0.15);
+  EXPECT_LE(cv["overall"]["fit"]["p95"].get<double>(), 0.5);
+  EXPECT_LE(cv["overall"]["fit"]["p95"].get<double>(), cv["overall"]["exact"]["p95"].get<double>());
+  EXPECT_NE(readText(out / "report.html").find("id=\"cross-validation\""), std::string::npos);
+
+  // Two SA slices cannot lose one: refused in one line, nothing written.
+  const fs::path dir = test::tempDir("fit-cross-validate-two");
+  fs::create_directories(dir);
+  std::vector<ContourPoint> two;
+  for (const ContourPoint& p : readContours(contours))
+    if (p.frame == 0 && (p.slice == "SA03" || p.slice == "SA05" || p.slice.rfind("LA", 0) == 0))
+      two.push_back(p);
+  writeContours(two, dir / "two.csv");
+  const auto bad = test::runTagmesh("fit --contours " + (dir / "two.csv").string() + " --cross-validate --no-fem -o " +
+                                    (dir / "out").string());
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("at least 3"), std::string::npos) << bad.err;
+  EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
 }
