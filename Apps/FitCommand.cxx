@@ -84,7 +84,7 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
                                         "similarity, LSO, LSD, LSO (and the TPS baseline); writes every stage\n"
                                         "Example: tagmesh fit ExampleData/study -o fit");
   struct Args {
-    std::string study, contours, mapping, model, out, truth;
+    std::string study, contours, mapping, model, out, truth, format = "csv", sliceInfo;
     int frame = -1;
     bool keepModelMesh = false, exact = false, noSliceCorrection = false, noSliding = false, noBaseLimit = false, noApicalRings = false, noFem = false, json = false;
     FitRequest request;
@@ -93,6 +93,10 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("study", a->study, "DICOM folder, study.json, or a folder holding study.json");
   cmd->add_option("--contours", a->contours, "contours.csv (or another tool's table, see --mapping) instead of a study");
   cmd->add_option("--mapping", a->mapping, "JSON column/label/role mapping of a foreign contour table (docs/formats.md)");
+  cmd->add_option("--format", a->format, "Format of --contours: csv (a table, see --mapping) or guidepoints")
+      ->check(CLI::IsMember({"csv", "guidepoints"}))
+      ->capture_default_str();
+  cmd->add_option("--slice-info", a->sliceInfo, "The SliceInfo file of a guide-point file (--format guidepoints)");
   cmd->add_option("--model", a->model, "Generic model (default: ExampleData/lv_model.vtp)");
   cmd->add_option("-o,--output", a->out, "Output folder")->required();
   cmd->add_option("--frame", a->frame, "Frame to fit (default: end-diastole; with --contours 0)")
@@ -161,12 +165,18 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
                 "Fit the slices the segmentation is unsure of too (default: left out, named in the summary)");
   cmd->add_flag("--json", a->json, "Print the summary as JSON");
   cmd->callback([a, cmd, &global]() {
-    refuseOutputOverInputs(a->out, {a->study, a->contours, a->mapping, a->model, a->truth});
+    refuseOutputOverInputs(a->out, {a->study, a->contours, a->mapping, a->model, a->truth, a->sliceInfo});
+    if (a->format == "guidepoints" && (a->sliceInfo.empty() || a->contours.empty() || !a->mapping.empty()))
+      throw Error("fit: --format guidepoints reads --contours FILE with --slice-info FILE (and no --mapping)");
+    if (a->format == "csv" && !a->sliceInfo.empty())
+      throw Error("fit: --slice-info goes with --format guidepoints");
     if (a->study.empty() == a->contours.empty())
       throw Error("fit: give either a study or --contours");
     FitRequest r = a->request;
     r.study = a->study;
     r.contours = a->contours;
+    r.guidePoints = a->format == "guidepoints";
+    r.sliceInfo = a->sliceInfo;
     if (!a->mapping.empty())
       r.columns = readContourColumns(a->mapping);
     r.model = a->model.empty() ? exampleDataDir() / "lv_model.vtp" : std::filesystem::path(a->model);

@@ -186,6 +186,10 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   // Contours of the fitted frame.
   std::vector<ContourPoint> contours;
   std::vector<MarkerPoint> markers;
+  // What the contours' source adds to the request (a guide-point file's roles, apex, valve).
+  std::map<std::string, SliceRole> roles = r.columns.roles;
+  LandmarkOptions landmarks = r.landmarks;
+  std::vector<Eigen::Vector3d> valvePoints = r.valvePoints;
   std::vector<ReportImage> slicePictures;
   int edFrame = 0;
   int frame = r.frame.value_or(0);
@@ -228,6 +232,27 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
       for (auto& u : summary["unsure_slices"])
         u["used"] = true;
     seconds["segmentation"] = since(t);
+  } else if (r.guidePoints) {
+    const GuidePoints gp = readGuidePoints(r.contours, r.sliceInfo);
+    contours = gp.contours;
+    frame = r.frame.value_or(gp.firstFrame);
+    for (const auto& [slice, role] : gp.roles)
+      roles.emplace(slice, role);
+    const auto apex = gp.apex.find(frame);
+    if (apex != gp.apex.end()) {
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (const Eigen::Vector3d& x : apex->second)
+        mean += x / static_cast<double>(apex->second.size());
+      landmarks.apexPoint = mean;
+    }
+    const auto valve = gp.mitralValve.find(frame);
+    if (valve != gp.mitralValve.end())
+      valvePoints = valve->second;
+    summary["contours"] = std::filesystem::absolute(r.contours).string();
+    summary["guide_points"] = {{"slice_info", std::filesystem::absolute(r.sliceInfo).string()},
+                               {"apex_point", landmarks.apexPoint.has_value()},
+                               {"mitral_valve_points", valvePoints.size()},
+                               {"left_out_types", gp.leftOut}};
   } else {
     contours = readExternalContours(r.contours, r.columns);
     summary["contours"] = std::filesystem::absolute(r.contours).string();
@@ -266,7 +291,7 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   // Landmarks.
   report(0.7, "landmarks");
   t = std::chrono::steady_clock::now();
-  const std::vector<SliceContours> given = groupSliceContours(contours, frame, r.columns.roles);
+  const std::vector<SliceContours> given = groupSliceContours(contours, frame, roles);
   std::vector<SliceContours> slices = given, reference = given;
   for (SliceContours& s : slices)
     for (Eigen::MatrixX3d* c : {&s.endo, &s.epi})
@@ -280,7 +305,10 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   const double contoursSeconds = since(t); // smoothing and slice correction
   const PreparedModel prepared = prepareSurfaceFit(model, r.fit);
   report(0.75, "deformation");
-  const SliceFit sf = fitSlices(slices, prepared, r);
+  FitRequest request = r;
+  request.landmarks = landmarks;
+  request.valvePoints = valvePoints;
+  const SliceFit sf = fitSlices(slices, prepared, request);
   const LandmarkSet& lm = sf.landmarks;
   const EmbeddedLandmarks& emb = sf.embedded;
   summary["slices_paired_inside_model_base"] = nlohmann::json::array();
@@ -331,7 +359,7 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
 
   if (r.crossValidate) {
     t = std::chrono::steady_clock::now();
-    summary["cross_validation"] = crossValidate({slices, reference, given}, prepared, input, r,
+    summary["cross_validation"] = crossValidate({slices, reference, given}, prepared, input, request,
                                                 [&](double f) { report(0.85 + 0.03 * f, "cross-validation"); });
     seconds["cross_validation"] = since(t);
   }

@@ -8,6 +8,7 @@
 #include "tagmesh/deformation/TetMeshing.h"
 #include "tagmesh/landmarks/ApicalRings.h"
 #include "tagmesh/landmarks/ExternalContours.h"
+#include "tagmesh/landmarks/GuidePoints.h"
 #include "tagmesh/landmarks/LandmarkPairing.h"
 #include "tagmesh/landmarks/SliceAlignment.h"
 #include "tagmesh/segmentation/OutputStage.h"
@@ -26,6 +27,11 @@ struct FitRequest {
   std::filesystem::path study;    ///< a study to segment, or empty when `contours` is given
   std::filesystem::path contours; ///< contours.csv (or a mapped table) instead of a study
   ContourColumns columns;         ///< how to read `contours` (default: TagMesh's contours.csv)
+  /// `contours` is a guide-point file of the cardiac-modelling tools with this SliceInfo file
+  /// (GuidePoints.h); its APEX_POINT becomes a landmark, its MITRAL_VALVE points the base plane.
+  std::filesystem::path sliceInfo;
+  bool guidePoints = false;
+  std::vector<Eigen::Vector3d> valvePoints; ///< base plane through these (3 or more) instead of the LA ends
   std::filesystem::path model;    ///< the generic model
   std::filesystem::path truth;    ///< a true surface to score against, or empty
   std::optional<int> frame;       ///< default: the study's end-diastolic frame (contours: 0)

@@ -84,7 +84,12 @@ SliceFit fitSlices(const std::vector<SliceContours>& slices, const PreparedModel
   out.embedded = embedLandmarks(out.landmarks.pairs, model, "landmarks", 1e-6);
   out.secondsLandmarks = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   const LVFrame& frame = out.landmarks.imageFrame;
-  if (r.baseLimit) {
+  if (r.baseLimit && r.valvePoints.size() >= 3) {
+    Eigen::MatrixX3d valve(static_cast<Eigen::Index>(r.valvePoints.size()), 3);
+    for (std::size_t k = 0; k < r.valvePoints.size(); ++k)
+      valve.row(static_cast<Eigen::Index>(k)) = r.valvePoints[k].transpose();
+    out.base = basePlaneThrough(valve, frame.axis, out.embedded.image);
+  } else if (r.baseLimit) {
     const Eigen::MatrixX3d ends = longAxisBaseEnds(out.landmarks);
     if (ends.rows() >= 3)
       out.base = basePlaneThrough(ends, frame.axis, out.embedded.image);

@@ -45,6 +45,30 @@ ModelSample modelSample(const CutPolyline& c, const ArcPosition& q)
   return {pointAt(c.points, q), c.triangles[q.segment], b};
 }
 
+// A given apex point (e.g. a guide-point file's APEX_POINT) paired with the model's vertex
+// nearest its frame's apex.
+LandmarkPair apexPair(const Eigen::Vector3d& image, const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F,
+                      const LVFrame& model, long id)
+{
+  Eigen::Index v = 0;
+  (V.rowwise() - model.apex().transpose()).rowwise().squaredNorm().minCoeff(&v);
+  LandmarkPair p;
+  p.id = id;
+  p.label = "apex";
+  p.slice = "APEX_POINT";
+  p.index = 0;
+  p.image = image;
+  p.model = V.row(v).transpose();
+  for (Eigen::Index f = 0; f < F.rows() && p.triangle < 0; ++f)
+    for (int j = 0; j < 3; ++j)
+      if (F(f, j) == v) {
+        p.triangle = static_cast<int>(f);
+        p.u = j == 1 ? 1.0 : 0.0;
+        p.v = j == 2 ? 1.0 : 0.0;
+      }
+  return p;
+}
+
 } // namespace
 
 LandmarkSet pairLandmarks(const std::vector<SliceContours>& slices, const Eigen::MatrixX3d& V,
@@ -213,6 +237,8 @@ LandmarkSet pairLandmarks(const std::vector<SliceContours>& slices, const Eigen:
       }
     }
   }
+  if (o.apexPoint)
+    out.pairs.push_back(apexPair(*o.apexPoint, V, F, mo, id));
   return out;
 }
 

@@ -122,7 +122,7 @@ SliceAlignment estimateSliceShifts(const std::vector<SliceContours>& slices, con
     int used = 0;
     for (std::size_t k = 0; k < cs.size(); ++k) {
       const SaLaCrossing& c = cs[k];
-      const SliceContours &sa = moved[c.sa], &la = moved[c.la];
+      const SliceContours& sa = moved[c.sa];
       const Eigen::Vector3d ni = sa.normal.normalized();
       const auto [y, nc] = closestOnLoop(c.epi ? sa.epi : sa.endo, c.x, ni);
       const double d = nc.dot(c.x - y);

@@ -2,6 +2,7 @@
 // true surface, and a failure in a late stage that leaves nothing behind.
 #include "tagmesh/deformation/MeshIO.h"
 #include "tagmesh/segmentation/ContourTable.h"
+#include "tagmesh/segmentation/CsvTable.h"
 #include "tagmesh/segmentation/LandmarkTable.h"
 #include "tagmesh/segmentation/MarkerTable.h"
 #include "tagmesh/test/TestSupport.h"
@@ -9,8 +10,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -340,4 +344,122 @@ TEST(FitCommand, CrossValidationLeavesEachShortAxisSliceOut)
   EXPECT_NE(bad.err.find("at least 3"), std::string::npos) << bad.err;
   EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
   EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+namespace {
+
+// ExampleData's true end-diastolic contours as a guide-point file and its SliceInfo file, as
+// the cardiac-modelling tools write them: SA epicardia as a free-wall arc plus septal points
+// (drawn the other way round, gaps at the insertions), RV rows to leave out, the apex, the
+// mitral valve (the LA endocardia's base ends), time frames from 1.
+struct GuidePointFiles {
+  fs::path points, sliceInfo;
+};
+
+GuidePointFiles writeGuidePoints(const fs::path& dir, const std::string& extraRow = "", bool dropLastSlice = false,
+                                 bool shortSliceInfo = false)
+{
+  fs::create_directories(dir);
+  std::map<std::string, std::map<std::string, std::vector<Eigen::Vector3d>>> s;
+  for (const ContourPoint& p : readContours(kData / "study/truth/contours.csv"))
+    if (p.frame == 0)
+      s[p.slice][p.label].push_back(p.x);
+  GuidePointFiles f{dir / "GPFile.txt", dir / "SliceInfoFile.txt"};
+  std::ofstream gp(f.points), info(f.sliceInfo);
+  gp << "x\ty\tz\tcontour type\tframeID\tweight\ttime frame\n";
+  auto row = [&](const Eigen::Vector3d& x, const std::string& type, int id) {
+    gp << formatNumber(x.x(), 4) << "\t" << formatNumber(x.y(), 4) << "\t" << formatNumber(x.z(), 4) << "\t" << type
+       << "\t" << id << "\t1.0\t1\n";
+  };
+  const Eigen::Vector3d saNormal = (s["SA07"]["endo"][0] - s["SA01"]["endo"][0]).normalized(); // towards the apex
+  Eigen::Vector3d apex = Eigen::Vector3d::Zero();
+  double farthest = -1e9;
+  int id = 1000, written = 0;
+  for (const auto& [slice, walls] : s) {
+    if (++written > 2 && dropLastSlice)
+      break;
+    ++id;
+    const bool sa = slice.rfind("SA", 0) == 0;
+    std::vector<Eigen::Vector3d> all = walls.at("endo");
+    all.insert(all.end(), walls.at("epi").begin(), walls.at("epi").end());
+    Eigen::MatrixX3d P(static_cast<Eigen::Index>(all.size()), 3);
+    for (std::size_t k = 0; k < all.size(); ++k)
+      P.row(static_cast<Eigen::Index>(k)) = all[k].transpose();
+    const Eigen::Vector3d c = P.colwise().mean().transpose();
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(P.rowwise() - c.transpose(), Eigen::ComputeThinV);
+    const Eigen::Vector3d r = svd.matrixV().col(0), q = svd.matrixV().col(1);
+    if (!(shortSliceInfo && written == 1)) // the SliceInfo file without the first image
+      info << slice << "\tframeID:\t" << id << "\ttimeFrame\t1\tImagePositionPatient\t" << c.x() << "\t" << c.y() << "\t"
+           << c.z() << "\tImageOrientationPatient\t" << r.x() << "\t" << r.y() << "\t" << r.z() << "\t" << q.x() << "\t"
+           << q.y() << "\t" << q.z() << "\tPixelSpacing\t1.40625\t1.40625\tSliceThickness\t8\n";
+    const std::string prefix = sa ? "SAX_" : "LAX_";
+    for (const Eigen::Vector3d& x : walls.at("endo"))
+      row(x, prefix + "LV_ENDOCARDIAL", id);
+    const std::vector<Eigen::Vector3d>& epi = walls.at("epi");
+    if (sa) {
+      // Free wall: 60 % of the loop; 2-point gaps; the septum drawn backwards.
+      const std::size_t n = epi.size(), arc = 6 * n / 10;
+      for (std::size_t k = 0; k < arc; ++k)
+        row(epi[k], "SAX_LV_EPICARDIAL", id);
+      for (std::size_t k = n - 3; k > arc + 1; --k)
+        row(epi[k], "SAX_RV_SEPTUM", id);
+      row(epi[0] + 30 * (epi[0] - c).normalized(), "SAX_RV_FREEWALL", id);
+    } else {
+      for (const Eigen::Vector3d& x : epi) {
+        row(x, "LAX_LV_EPICARDIAL", id);
+        if (x.dot(saNormal) > farthest) {
+          farthest = x.dot(saNormal);
+          apex = x;
+        }
+      }
+      row(walls.at("endo").front(), "MITRAL_VALVE", id);
+      row(walls.at("endo").back(), "MITRAL_VALVE", id);
+    }
+  }
+  row(apex, "APEX_POINT", id);
+  gp << extraRow;
+  return f;
+}
+
+} // namespace
+
+TEST(FitCommand, GuidePointFilesOfTheModellingTools)
+{
+  const fs::path dir = test::tempDir("fit-guidepoints");
+  const GuidePointFiles f = writeGuidePoints(dir);
+  const std::string fit = "fit --no-fem --format guidepoints --contours " + f.points.string() + " --slice-info " +
+                          f.sliceInfo.string() + " --truth " + (kData / "study/truth/surface_f00.vtp").string();
+  const auto r = test::runTagmesh(fit + " -o " + (dir / "out").string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto s = readJson(dir / "out/summary.json");
+  EXPECT_EQ(s["frame"], 1);
+  EXPECT_TRUE(s["guide_points"]["apex_point"].get<bool>());
+  EXPECT_EQ(s["guide_points"]["mitral_valve_points"], 4);
+  EXPECT_EQ(s["guide_points"]["left_out_types"]["SAX_RV_FREEWALL"], 7);
+  // 7 SA x 2 x 16 + 2 LA x 2 x 12, and the apex point.
+  EXPECT_EQ(s["landmarks"].get<int>() + static_cast<int>(s["landmarks_left_out"].size()), 7 * 2 * 16 + 2 * 2 * 12 + 1);
+  // As close to the truth as the same contours from contours.csv (measured 0.077 mm there).
+  EXPECT_LE(s["distance_to_truth_mm"]["mean"].get<double>(), 0.15);
+  EXPECT_LE(s["distance_to_truth_mm"]["hausdorff"].get<double>(), 3.0);
+  EXPECT_EQ(s["folds"]["fitted"]["self_intersecting_triangles"], 0);
+
+  // Bad files: one line, exit 2, nothing written.
+  const std::vector<std::pair<GuidePointFiles, std::string>> bad = {
+      {writeGuidePoints(dir / "unknown", "1\t2\t3\tSAX_LV_PAPILLARY\t1001\t1.0\t1\n"), "unknown contour type"},
+      {writeGuidePoints(dir / "off", "500\t500\t500\tSAX_LV_ENDOCARDIAL\t1003\t1.0\t1\n"), "off image 1003's plane"},
+      {writeGuidePoints(dir / "two", "", true), "at least 3"},
+      {writeGuidePoints(dir / "info", "", false, true), "is not in"}};
+  for (const auto& [files, message] : bad) {
+    const fs::path out = files.points.parent_path() / "out";
+    const auto rb = test::runTagmesh("fit --no-fem --format guidepoints --contours " + files.points.string() +
+                                     " --slice-info " + files.sliceInfo.string() + " -o " + out.string());
+    EXPECT_EQ(rb.exitCode, 2) << message;
+    EXPECT_NE(rb.err.find(message), std::string::npos) << rb.err;
+    EXPECT_EQ(std::count(rb.err.begin(), rb.err.end(), '\n'), 1) << rb.err;
+    EXPECT_FALSE(fs::exists(out)) << message;
+  }
+  const auto noInfo = test::runTagmesh("fit --no-fem --format guidepoints --contours " + f.points.string() + " -o " +
+                                       (dir / "x").string());
+  EXPECT_EQ(noInfo.exitCode, 2);
+  EXPECT_NE(noInfo.err.find("--slice-info"), std::string::npos) << noInfo.err;
 }

@@ -24,6 +24,9 @@ struct LandmarkOptions {
   /// ends, lies below a basal slice that still shows myocardium) is paired with the model's
   /// cut this far inside it (fraction of base to apex) instead of missing the model.
   double baseInset = 0.05;
+  /// An apex point of the image (a guide-point file's APEX_POINT): one more landmark, paired
+  /// with the model's apex vertex.
+  std::optional<Eigen::Vector3d> apexPoint;
 };
 
 struct PlaneCorrespondence {
