@@ -111,10 +111,17 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
       ->capture_default_str();
   cmd->add_flag("--apex-landmark", a->request.landmarks.apex, "Add the apex landmarks of the LA slices");
   cmd->add_flag("--exact", a->exact,
-                "The paper's fit: landmarks interpolated (weight 100), contours as given, no slice correction");
+                "The paper's fit: landmarks interpolated (weight 100, no robust rounds), contours as given, no slice correction");
   cmd->add_option("--landmark-weight", a->request.fit.lsd.weight,
                   "Landmark weight against the shape's 1 per vertex (100: interpolated; default: soft)")
       ->check(CLI::Range(0.01, 1e4))
+      ->capture_default_str();
+  cmd->add_option("--robust-rounds", a->request.fit.robustRounds,
+                  "Rounds of Huber reweighting of the landmarks after LSD (0: off)")
+      ->check(CLI::Range(0, 10))
+      ->capture_default_str();
+  cmd->add_option("--huber", a->request.fit.huberMm, "Huber threshold of the robust rounds, mm")
+      ->check(CLI::Range(0.05, 20.0))
       ->capture_default_str();
   cmd->add_option("--lsd-iterations", a->request.fit.lsd.iterations, "LSD rotation re-estimations")
       ->check(CLI::Range(0, 20))
@@ -189,9 +196,12 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
     r.fit.slide = !a->noSliding;
     r.sliceCorrection = !a->noSliceCorrection;
     if (a->exact) {
-      if (cmd->count("--landmark-weight") || cmd->count("--contour-smoothing") || a->noSliceCorrection)
-        throw Error("fit: --exact sets the landmark weight, the smoothing and the slice correction; give it alone");
+      if (cmd->count("--landmark-weight") || cmd->count("--contour-smoothing") || cmd->count("--robust-rounds") ||
+          cmd->count("--huber") || a->noSliceCorrection)
+        throw Error("fit: --exact sets the landmark weight, the robust rounds, the smoothing and the slice "
+                    "correction; give it alone");
       r.fit.lsd.weight = 100;
+      r.fit.robustRounds = 0;
       r.contourSmoothing = 0;
       r.sliceCorrection = false;
     }

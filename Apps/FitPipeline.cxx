@@ -331,6 +331,8 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
     summary["folds"]["attempts"].push_back(
         {{"landmark_weight", a.weight}, {"mean_residual_mm", a.meanResidual}, {"problem", a.problem()}});
   summary["sliver_relaxation"] = {{"vertices", fit.relaxedVertices}, {"max_move_mm", fit.relaxedMaxMove}};
+  summary["robust"] = {{"rounds", r.fit.robustRounds}, {"huber_mm", r.fit.huberMm},
+                       {"downweighted_landmarks", fit.downweightedLandmarks}};
   summary["base_limited_vertices"] = fit.baseLimitedVertices;
   summary["contour_points"] = fit.contourPoints;
   summary["landmark_slide_mm"] = fit.meanSlide;

@@ -63,6 +63,8 @@ struct FitRequest {
   {
     SurfaceFitOptions o;
     o.lsd.weight = o.pass2.weight = 0.3;
+    o.robustRounds = 2; // and a landmark more than 0.5 mm off weighs as one at 0.5 mm (Huber)
+    o.huberMm = 0.5;
     return o;
   }
   /// Keep the fit below the image's base plane (the long-axis contours' ends; only with

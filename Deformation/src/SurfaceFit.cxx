@@ -98,14 +98,15 @@ SurfaceFit fitSurface(const PreparedModel& pm, const std::vector<SurfacePoint>& 
   std::vector<SurfacePoint> controls;
   Eigen::MatrixX3d targets;
   fit.lsd = fit.aligned;
+  Eigen::VectorXd landmarkScales = Eigen::VectorXd::Ones(imageLandmarks.rows()); // robust rounds lower some
   // LSD through the landmarks and the soft points `extra` (with the base limit when given).
   const auto deform = [&](const std::vector<SurfacePoint>& extra, const Eigen::MatrixX3d& extraTargets, double scale) {
     std::vector<SurfacePoint> points = fit.landmarks;
     points.insert(points.end(), extra.begin(), extra.end());
     Eigen::MatrixX3d to(imageLandmarks.rows() + extraTargets.rows(), 3);
     to << imageLandmarks, extraTargets;
-    Eigen::VectorXd scales = Eigen::VectorXd::Ones(to.rows());
-    scales.tail(extraTargets.rows()).setConstant(scale);
+    Eigen::VectorXd scales(to.rows());
+    scales << landmarkScales, Eigen::VectorXd::Constant(extraTargets.rows(), scale);
     if (base) {
       LimitedDeformation d =
           laplacianDeformationBelowPlane(fit.aligned, pm.connectivity, points, to, *base, o.lsd, o.baseLimit, scales);
@@ -123,13 +124,24 @@ SurfaceFit fitSurface(const PreparedModel& pm, const std::vector<SurfacePoint>& 
     }
   };
   deform({}, Eigen::MatrixX3d(0, 3), 1.0);
+  ContourPairs attracted;
   for (int round = 0; round < o.contours.rounds && !contours.empty(); ++round) {
-    const ContourPairs cp = contourPairs(fit.lsd, contours, o.contours);
+    ContourPairs cp = contourPairs(fit.lsd, contours, o.contours);
     if (cp.points.empty())
       break;
     deform(cp.points, cp.targets, o.contours.scale);
     fit.contourPoints = static_cast<int>(cp.points.size());
+    attracted = std::move(cp);
   }
+  // Robust rounds (Huber, by reweighting): a landmark farther from the surface than huberMm
+  // pulls with the weight of one at that distance, so that a few bad points cannot pull spikes.
+  for (int round = 0; round < o.robustRounds; ++round) {
+    const Eigen::VectorXd r = (surfacePointPositions(fit.landmarks, fit.lsd) - imageLandmarks).rowwise().norm();
+    for (Eigen::Index i = 0; i < r.size(); ++i)
+      landmarkScales[i] = r[i] > o.huberMm ? std::sqrt(o.huberMm / r[i]) : 1.0;
+    deform(attracted.points, attracted.targets, o.contours.scale);
+  }
+  fit.downweightedLandmarks = static_cast<int>((landmarkScales.array() < 1).count());
   fit.secondsLsd = since(t);
   t = Clock::now();
   // Pass 2 keeps the limited vertices where LSD held them, as it keeps the landmarks.

@@ -52,10 +52,10 @@ TEST(FitCommand, TrueContoursFitTheTrueSurface)
     EXPECT_TRUE(fs::exists(out / f)) << f;
   const auto s = readJson(out / "summary.json");
   EXPECT_EQ(s["landmarks"], 7 * 2 * 16 + 2 * 2 * 12); // no apex landmarks by default
-  // Soft landmarks: the surface passes near them, not through them (measured 0.08 / 1.03 mm).
+  // Soft landmarks: the surface passes near them, not through them (measured 0.08 / 1.41 mm).
   EXPECT_LE(s["landmark_residual_mm"]["mean"].get<double>(), 0.2);
-  EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 1.5);
-  EXPECT_LE(s["distance_to_truth_mm"]["mean"].get<double>(), 0.15); // measured 0.077
+  EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 2.0);
+  EXPECT_LE(s["distance_to_truth_mm"]["mean"].get<double>(), 0.15); // measured 0.075
   EXPECT_LE(s["distance_to_truth_mm"]["hausdorff"].get<double>(), 3.0);
   EXPECT_GE(s["quality"]["mean"].get<double>(), 0.9);
   EXPECT_GT(s["quality"]["mean"].get<double>(), s["tps"]["quality"]["mean"].get<double>());
@@ -92,16 +92,16 @@ TEST(FitCommand, DemoSegmentsAndFitsExampleData)
   const auto s = readJson(out / "summary.json");
   EXPECT_LE(s["distance_to_truth_mm"]["mean"].get<double>(), 0.7);
   EXPECT_LE(s["distance_to_truth_mm"]["hausdorff"].get<double>(), 3.0);
-  EXPECT_LE(s["landmark_residual_mm"]["mean"].get<double>(), 0.3); // soft: measured 0.15
-  EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 1.5);  // measured 0.99
+  EXPECT_LE(s["landmark_residual_mm"]["mean"].get<double>(), 0.3); // soft: measured 0.16
+  EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 2.0);  // measured 1.39
   EXPECT_GE(s["quality"]["mean"].get<double>(), 0.9);
   EXPECT_GE(s["quality"]["min"].get<double>(), 0.2); // measured 0.62 (0.009 before the sliver relaxation)
   EXPECT_GT(s["quality"]["mean"].get<double>(), s["tps"]["quality"]["mean"].get<double>());
   EXPECT_EQ(s["folds"]["fitted"]["self_intersecting_triangles"], 0); // 6 before the fold check
   // The base-plane limit held part of the base rim, the landmarks slid, the cuts by the slice
   // planes were pulled towards the contours (soft landmarks let the surface smooth what the
-  // segmentation's contours disagree on: measured 0.13 mm from them, TPS 0.10), and the fit is
-  // closer to the truth than TPS (measured 0.270 / 1.93 mm against 0.317 / 2.47 mm; 0.299 /
+  // segmentation's contours disagree on: measured 0.13 mm from them, TPS 0.09), and the fit is
+  // closer to the truth than TPS (measured 0.263 / 1.84 mm against 0.315 / 2.41 mm; 0.299 /
   // 2.30 mm with landmarks interpolated).
   EXPECT_GT(s["base_limited_vertices"].get<int>(), 0);
   EXPECT_GT(s["landmark_slide_mm"].get<double>(), 0.05);
@@ -141,7 +141,7 @@ TEST(FitCommand, DemoSegmentsAndFitsExampleData)
   const auto sd = readJson(dense / "summary.json");
   EXPECT_GT(sd["landmarks_left_out"].size(), 0u);
   EXPECT_LE(sd["distance_to_truth_mm"]["hausdorff"].get<double>(), 3.0);
-  EXPECT_LE(sd["landmark_residual_mm"]["max"].get<double>(), 1.5);
+  EXPECT_LE(sd["landmark_residual_mm"]["max"].get<double>(), 2.0);
 }
 
 TEST(FitCommand, TheOriginalMethodsModelFoldsAndIsRefused)
@@ -220,7 +220,7 @@ TEST(FitCommand, ContoursFromAnotherToolWithAMapping)
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto s = readJson(out / "summary.json");
   EXPECT_EQ(s["landmarks"], 7 * 2 * 16 + 2 * 2 * 12);
-  EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 1.5);
+  EXPECT_LE(s["landmark_residual_mm"]["max"].get<double>(), 2.0);
   const auto bad = test::runTagmesh("fit --contours " + (dir / "contours.tsv").string() + " --no-fem -o " +
                                     (dir / "out2").string());
   EXPECT_EQ(bad.exitCode, 2);
@@ -310,7 +310,7 @@ TEST(FitCommand, UnsureSlicesAreLeftOutOfTheFitAndNamed)
 TEST(FitCommand, CrossValidationLeavesEachShortAxisSliceOut)
 {
   // ExampleData's true contours: every SA slice left out in turn lies close to the fit of the
-  // others (measured 0.071 / 0.23 mm mean / p95; TPS 0.073 / 0.27, exact 0.076 / 0.32).
+  // others (measured 0.065 / 0.21 mm mean / p95; TPS 0.073 / 0.27, exact 0.076 / 0.32).
   const fs::path out = test::tempDir("fit-cross-validate");
   const std::string contours = (kData / "study/truth/contours.csv").string();
   const auto r = test::runTagmesh("fit --contours " + contours + " --cross-validate --no-fem -o " + out.string());

@@ -96,7 +96,8 @@ TEST(ContourDefects, TheFitCorrectsTheShiftsAndBeatsTheBaselines)
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto j = readJson(s.dir / "ours/summary.json");
     const double mean = j["distance_to_truth_mm"]["mean"], hausdorff = j["distance_to_truth_mm"]["hausdorff"];
-    // The bounds are 0.8 / 3.5 mm (measured 0.30-0.50 / 1.8-3.7 mm on seeds 1-10).
+    // The bounds are 0.8 / 3.5 mm (measured 0.27-0.46 mm, Hausdorff at most 2.9 mm, on
+    // seeds 1-10; 3.7 mm without the robust rounds).
     EXPECT_LE(mean, 0.8) << seed;
     EXPECT_LE(hausdorff, 4.0) << seed;
     EXPECT_EQ(j["folds"]["fitted"]["self_intersecting_triangles"], 0) << seed;

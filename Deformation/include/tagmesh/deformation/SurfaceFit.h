@@ -42,6 +42,10 @@ struct SurfaceFitOptions {
   LsoOptions pass2 = pass2Defaults();
   BaseLimitOptions baseLimit; ///< with a base plane: how LSD keeps the surface below it
   ContourAttractionOptions contours; ///< with contours: LSD pulls the surface's cuts onto them
+  /// Rounds of robust reweighting after LSD (Huber): landmarks farther than huberMm from the
+  /// surface weigh as one at that distance (0: every landmark its full weight).
+  int robustRounds = 0;
+  double huberMm = 1.0;
   /// After pass 2, slivers relaxed along the surface (SliverRelaxation.h); false keeps pass 2's mesh.
   bool relaxSlivers = true;
   SliverRelaxationOptions slivers;
@@ -74,6 +78,7 @@ struct SurfaceFit {
   TriangleMesh lsd;     ///< after LSD
   TriangleMesh fitted;  ///< after LSO pass 2 (and the sliver relaxation)
   int relaxedVertices = 0;      ///< vertices the sliver relaxation moved
+  int downweightedLandmarks = 0; ///< landmarks the robust rounds weighed less
   double relaxedMaxMove = 0;    ///< mm, the farthest one of them moved
   int baseLimitedVertices = 0; ///< vertices LSD held on the base plane
   int contourPoints = 0;        ///< cut points LSD pulled onto the contours in its last round
