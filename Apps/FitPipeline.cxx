@@ -78,8 +78,11 @@ nlohmann::json sliceCorrectionJson(const SliceAlignment& a)
                       {"length_mm", s.shift.norm()}, {"crossings", s.crossings}});
     largest = std::max(largest, s.shift.norm());
   }
-  return {{"crossings", a.crossings}, {"rms_before_mm", a.rmsBefore}, {"rms_after_mm", a.rmsAfter},
-          {"largest_shift_mm", largest}, {"slices", shifts}};
+  nlohmann::json j = {{"crossings", a.crossings}, {"rms_before_mm", a.rmsBefore}, {"rms_after_mm", a.rmsAfter},
+                      {"largest_shift_mm", largest}, {"slices", shifts}};
+  if (!a.skipped.empty())
+    j["skipped"] = a.skipped;
+  return j;
 }
 
 double since(std::chrono::steady_clock::time_point t0)

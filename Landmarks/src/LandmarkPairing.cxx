@@ -108,6 +108,9 @@ LandmarkSet pairLandmarks(const std::vector<SliceContours>& slices, const Eigen:
     out.pairs.push_back(p);
   };
 
+  // Only LA contours place the base: without them the most basal SA slice is the base itself.
+  const bool hasLongAxis = std::any_of(slices.begin(), slices.end(),
+                                       [](const SliceContours& s) { return s.role == SliceRole::LA; });
   for (const SliceContours& s : slices) {
     PlaneCorrespondence pc;
     pc.slice = s.slice;
@@ -124,7 +127,7 @@ LandmarkSet pairLandmarks(const std::vector<SliceContours>& slices, const Eigen:
     if (!im.lengthKnown) // one slice, no long axis: mid-ventricular
       local.z() = -0.5 * mo.length / scale;
     pc.relativePosition = im.length > 0 ? -local.z() / im.length : 0.5;
-    if (s.role == SliceRole::SA && im.length > 0 && pc.relativePosition < o.baseInset) {
+    if (s.role == SliceRole::SA && hasLongAxis && im.length > 0 && pc.relativePosition < o.baseInset) {
       local.z() = -o.baseInset * im.length;
       pc.movedInsideBase = true;
     }

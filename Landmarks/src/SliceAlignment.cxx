@@ -163,9 +163,24 @@ SliceAlignment estimateSliceShifts(const std::vector<SliceContours>& slices, con
     G.middleCols<2>(2 * i) = basis[i];
   constexpr double kGauge = 100.0;
   std::vector<SliceContours> moved = slices;
-  out.rmsBefore = residuals(moved, nullptr, nullptr, nullptr, nullptr);
-  if (out.crossings == 0)
+  std::vector<int> count(n, 0);
+  out.rmsBefore = residuals(moved, nullptr, nullptr, nullptr, &count);
+  if (out.crossings == 0) {
+    out.skipped = "no long-axis contour crosses a short-axis slice";
     return out;
+  }
+  // One LA view sees each SA slice's shift along one line only, and nothing tells a wrong
+  // LA contour from shifted SA slices: the robustness sweep's one-view studies came out
+  // worse corrected (fit 0.61 -> 1.14 mm median from segmented contours, 20 of 22 worse).
+  int views = 0;
+  for (int i = 0; i < n; ++i)
+    views += slices[i].role == SliceRole::LA && count[i] > 0;
+  if (views < o.minLongAxisViews) {
+    out.skipped = std::to_string(views) + " long-axis view crosses the short-axis slices; the correction needs " +
+                  std::to_string(o.minLongAxisViews);
+    out.rmsAfter = out.rmsBefore;
+    return out;
+  }
   for (int round = 0; round < o.rounds; ++round) {
     Eigen::MatrixXd J;
     Eigen::VectorXd r, w;
@@ -179,7 +194,7 @@ SliceAlignment estimateSliceShifts(const std::vector<SliceContours>& slices, con
     if (step.cwiseAbs().maxCoeff() < 1e-3)
       break;
   }
-  std::vector<int> count(n, 0);
+  std::fill(count.begin(), count.end(), 0);
   out.rmsAfter = residuals(moved, nullptr, nullptr, nullptr, &count);
   for (int i = 0; i < n; ++i)
     out.shifts[i].crossings = count[i];

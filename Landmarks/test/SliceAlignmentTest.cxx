@@ -120,10 +120,20 @@ TEST(SliceAlignment, AlignedSlicesStayAndWithoutLongAxisViewsNothingMoves)
   const SliceAlignment still = estimateSliceShifts(analyticLV(2));
   for (const SliceShift& s : still.shifts)
     EXPECT_LT(s.shift.norm(), 0.05) << s.slice;
+  // One LA view sees each SA shift along one line only: nothing is corrected, and it says so.
+  std::vector<SliceContours> oneView = analyticLV(1);
+  oneView[2].endo = oneView[2].endo.rowwise() + Eigen::RowVector3d(2, 1, 0);
+  oneView[2].epi = oneView[2].epi.rowwise() + Eigen::RowVector3d(2, 1, 0);
+  const SliceAlignment one = estimateSliceShifts(oneView);
+  EXPECT_GT(one.crossings, 0);
+  EXPECT_NE(one.skipped.find("1 long-axis view"), std::string::npos) << one.skipped;
+  for (const SliceShift& s : one.shifts)
+    EXPECT_EQ(s.shift.norm(), 0.0);
   std::vector<SliceContours> saOnly = analyticLV(0);
   saOnly[1].endo = saOnly[1].endo.rowwise() + Eigen::RowVector3d(3, 0, 0);
   const SliceAlignment none = estimateSliceShifts(saOnly);
   EXPECT_EQ(none.crossings, 0);
+  EXPECT_FALSE(none.skipped.empty());
   for (const SliceShift& s : none.shifts)
     EXPECT_EQ(s.shift.norm(), 0.0);
 }

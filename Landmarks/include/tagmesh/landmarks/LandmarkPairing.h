@@ -22,7 +22,9 @@ struct LandmarkOptions {
   std::optional<Eigen::Vector3d> modelReference; ///< the same anatomical direction in the model frame
   /// An SA plane that maps beyond the model's base (the image's base, from the LA contours'
   /// ends, lies below a basal slice that still shows myocardium) is paired with the model's
-  /// cut this far inside it (fraction of base to apex) instead of missing the model.
+  /// cut this far inside it (fraction of base to apex) instead of missing the model. Only with
+  /// LA contours: without them the most basal SA slice is the image's base (a study whose
+  /// SA-only fit mapped that slice inside the model came out 5-12 mm from the truth).
   double baseInset = 0.05;
   /// An apex point of the image (a guide-point file's APEX_POINT): one more landmark, paired
   /// with the model's apex vertex.

@@ -23,6 +23,7 @@ struct SliceAlignmentOptions {
   double huberMm = 1;        ///< crossings farther than this weigh less (Huber)
   double ridge = 0.01;       ///< weight of the shifts' size against the crossings' misfit
   double minCrossingSine = 0.25; ///< LA curves crossing an SA plane at a shallower angle are not used
+  int minLongAxisViews = 2;  ///< fewer LA views crossing the SA slices: no correction (all shifts zero)
 };
 
 struct SliceShift {
@@ -35,9 +36,11 @@ struct SliceAlignment {
   std::vector<SliceShift> shifts;   ///< one per slice, in the slices' order
   int crossings = 0;                ///< SA-LA crossings used
   double rmsBefore = 0, rmsAfter = 0; ///< mm, distance of the crossings to their contours
+  std::string skipped;              ///< why no shift was estimated ("" when they were)
 };
 
-/// The shifts of `slices` (none when there is no SA-LA crossing: all zero).
+/// The shifts of `slices`; all zero, with `skipped` saying why, when fewer than
+/// minLongAxisViews LA views cross the SA slices.
 SliceAlignment estimateSliceShifts(const std::vector<SliceContours>& slices, const SliceAlignmentOptions& options = {});
 
 /// `slices` with every contour (and plane point) moved by its slice's shift.
