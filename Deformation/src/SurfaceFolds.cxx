@@ -1,6 +1,7 @@
 #include "tagmesh/deformation/SurfaceFolds.h"
 
 #include "tagmesh/deformation/TriangleQuality.h"
+#include "tagmesh/segmentation/CsvTable.h"
 #include "tagmesh/segmentation/Error.h"
 
 #include "CgalSurfaceMesh.h"
@@ -51,7 +52,7 @@ std::string SurfaceFolds::problem() const
   add(flipped, "flipped triangles");
   if (slivers > 0)
     out += (out.empty() ? "" : ", ") + std::to_string(slivers) + " triangles of radius ratio below " +
-           std::to_string(floor).substr(0, 4) + " (min " + std::to_string(minRadiusRatio).substr(0, 6) + ")";
+           formatNumber(floor, 2) + " (min " + formatNumber(minRadiusRatio, 4) + ")";
   return out;
 }
 

@@ -155,7 +155,7 @@ DefectedContours applyContourDefects(const std::vector<ContourPoint>& truth, int
     out.shifts[s.slice] = sh;
     const bool closed = s.role == SliceRole::SA;
     for (const std::string label : {"endo", "epi"}) {
-      const Eigen::MatrixX3d& src = label == std::string("endo") ? s.endo : s.epi;
+      const Eigen::MatrixX3d& src = label == "endo" ? s.endo : s.epi;
       if (src.rows() < 3)
         continue;
       Eigen::MatrixX3d P = resample(src, step, closed);
@@ -168,10 +168,10 @@ DefectedContours applyContourDefects(const std::vector<ContourPoint>& truth, int
           R.row(k) = P.row((k + k0) % P.rows());
         P = R;
       }
-      if (closed && label == std::string("epi") && o.openEpiArcs)
+      if (closed && label == "epi" && o.openEpiArcs)
         P = openEpicardium(P, step, rng);
-      if (!closed && o.laGaps && (label == std::string("epi") || rng.uniform() < 0.5))
-        P = label == std::string("epi") ? withBasalGap(P, step, 10, 30, rng) : withBasalGap(P, step, 5, 15, rng);
+      if (!closed && o.laGaps && (label == "epi" || rng.uniform() < 0.5))
+        P = label == "epi" ? withBasalGap(P, step, 10, 30, rng) : withBasalGap(P, step, 5, 15, rng);
       if (!closed && o.cyclicShift) {
         if (rng.uniform() < 0.5)
           P = P.colwise().reverse().eval();
