@@ -19,7 +19,6 @@
 #include "tagmesh/deformation/TriangleQuality.h"
 #include "tagmesh/deformation/ValenceThreeRemoval.h"
 #include "tagmesh/landmarks/ContourSmoothing.h"
-#include "tagmesh/landmarks/ContradictingLandmarks.h"
 #include "tagmesh/landmarks/LandmarkPointSets.h"
 #include "tagmesh/landmarks/LVFrame.h"
 #include "tagmesh/segmentation/CsvTable.h"
@@ -189,10 +188,8 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   // Contours of the fitted frame.
   std::vector<ContourPoint> contours;
   std::vector<MarkerPoint> markers;
-  // What the contours' source adds to the request (a guide-point file's roles, apex, valve).
-  std::map<std::string, SliceRole> roles = r.columns.roles;
-  LandmarkOptions landmarks = r.landmarks;
-  std::vector<Eigen::Vector3d> valvePoints = r.valvePoints;
+  // The request with what the contours' source adds to it (a guide-point file's roles, apex, valve).
+  FitRequest request = r;
   std::vector<ReportImage> slicePictures;
   int edFrame = 0;
   int frame = r.frame.value_or(0);
@@ -240,21 +237,21 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
     contours = gp.contours;
     frame = r.frame.value_or(gp.firstFrame);
     for (const auto& [slice, role] : gp.roles)
-      roles.emplace(slice, role);
+      request.columns.roles.emplace(slice, role);
     const auto apex = gp.apex.find(frame);
     if (apex != gp.apex.end()) {
       Eigen::Vector3d mean = Eigen::Vector3d::Zero();
       for (const Eigen::Vector3d& x : apex->second)
         mean += x / static_cast<double>(apex->second.size());
-      landmarks.apexPoint = mean;
+      request.landmarks.apexPoint = mean;
     }
     const auto valve = gp.mitralValve.find(frame);
     if (valve != gp.mitralValve.end())
-      valvePoints = valve->second;
+      request.valvePoints = valve->second;
     summary["contours"] = std::filesystem::absolute(r.contours).string();
     summary["guide_points"] = {{"slice_info", std::filesystem::absolute(r.sliceInfo).string()},
-                               {"apex_point", landmarks.apexPoint.has_value()},
-                               {"mitral_valve_points", valvePoints.size()},
+                               {"apex_point", request.landmarks.apexPoint.has_value()},
+                               {"mitral_valve_points", request.valvePoints.size()},
                                {"left_out_types", gp.leftOut}};
   } else {
     contours = readExternalContours(r.contours, r.columns);
@@ -294,7 +291,7 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   // Landmarks.
   report(0.7, "landmarks");
   t = std::chrono::steady_clock::now();
-  const std::vector<SliceContours> given = groupSliceContours(contours, frame, roles);
+  const std::vector<SliceContours> given = groupSliceContours(contours, frame, request.columns.roles);
   std::vector<SliceContours> slices = given, reference = given;
   for (SliceContours& s : slices)
     for (Eigen::MatrixX3d* c : {&s.endo, &s.epi})
@@ -308,9 +305,6 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   const double contoursSeconds = since(t); // smoothing and slice correction
   const PreparedModel prepared = prepareSurfaceFit(model, r.fit);
   report(0.75, "deformation");
-  FitRequest request = r;
-  request.landmarks = landmarks;
-  request.valvePoints = valvePoints;
   const SliceFit sf = fitSlices(slices, prepared, request);
   const LandmarkSet& lm = sf.landmarks;
   const EmbeddedLandmarks& emb = sf.embedded;
