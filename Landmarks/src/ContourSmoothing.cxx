@@ -1,5 +1,7 @@
 #include "tagmesh/landmarks/ContourSmoothing.h"
 
+#include "tagmesh/landmarks/ContourGaps.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -62,17 +64,8 @@ Eigen::MatrixX3d smoothContour(const Eigen::MatrixX3d& P, bool closed, double si
   const Eigen::Index n = P.rows();
   if (!(sigma > 0) || n < 5)
     return out;
-  std::vector<double> steps;
-  for (Eigen::Index i = 1; i < n; ++i)
-    steps.push_back((P.row(i) - P.row(i - 1)).norm());
-  std::vector<double> sorted = steps;
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  const double gap = 5 * sorted[sorted.size() / 2];
-  std::vector<Eigen::Index> cuts; // a piece ends after these rows
-  for (Eigen::Index i = 0; i + 1 < n; ++i)
-    if (steps[i] > gap)
-      cuts.push_back(i);
-  const bool wrapGap = (P.row(0) - P.row(n - 1)).norm() > gap;
+  const std::vector<Eigen::Index> cuts = contourGaps(P, false); // a piece ends after these rows
+  const bool wrapGap = (P.row(0) - P.row(n - 1)).norm() > gapThreshold(P);
   if (cuts.empty()) {
     smoothPiece(P, 0, n, closed && !wrapGap, sigma, out);
     return out;

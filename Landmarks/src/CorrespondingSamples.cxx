@@ -44,24 +44,32 @@ std::vector<ArcPosition> closedContourSamples(const Eigen::MatrixX3d& P, const L
   return out;
 }
 
-std::vector<ArcPosition> openContourSamples(const Eigen::MatrixX3d& P, const LVFrame& frame,
-                                            const Eigen::Vector3d& planeNormal, int count)
+Eigen::Vector3d acrossAxis(const LVFrame& frame, const Eigen::Vector3d& planeNormal)
 {
-  if (P.rows() < 2 || count < 2)
-    throw Error("contour sampling: an open contour needs 2 points and a count of at least 2");
-  // The in-plane direction across the axis, on the reference side (angle in (-90, 90] deg).
   Eigen::Vector3d u = planeNormal.cross(frame.axis);
   if (u.norm() < 1e-9)
     u = frame.reference;
   u.normalize();
   const double angle = std::atan2(u.dot(frame.side()), u.dot(frame.reference));
-  if (angle <= -M_PI / 2 || angle > M_PI / 2)
-    u = -u;
+  return angle <= -M_PI / 2 || angle > M_PI / 2 ? Eigen::Vector3d(-u) : u;
+}
+
+bool startsOnReferenceSide(const Eigen::MatrixX3d& P, const LVFrame& frame, const Eigen::Vector3d& planeNormal)
+{
+  const Eigen::Vector3d u = acrossAxis(frame, planeNormal);
+  return (P.row(0).transpose() - frame.base).dot(u) >= (P.row(P.rows() - 1).transpose() - frame.base).dot(u);
+}
+
+std::vector<ArcPosition> openContourSamples(const Eigen::MatrixX3d& P, const LVFrame& frame,
+                                            const Eigen::Vector3d& planeNormal, int count)
+{
+  if (P.rows() < 2 || count < 2)
+    throw Error("contour sampling: an open contour needs 2 points and a count of at least 2");
   const std::vector<double> cum = cumulativeArcLength(P, false);
   const double L = cum.back();
   if (!(L > 0))
     throw Error("contour sampling: contour has zero length");
-  const bool forward = (P.row(0).transpose() - frame.base).dot(u) >= (P.row(P.rows() - 1).transpose() - frame.base).dot(u);
+  const bool forward = startsOnReferenceSide(P, frame, planeNormal);
   std::vector<ArcPosition> out;
   for (int k = 0; k < count; ++k) {
     const double a = k * L / (count - 1);

@@ -1,6 +1,7 @@
 #include "tagmesh/landmarks/LandmarkPairing.h"
 
 #include "tagmesh/landmarks/CorrespondingSamples.h"
+#include "tagmesh/landmarks/PieceSamples.h"
 #include "tagmesh/landmarks/PlaneCut.h"
 #include "tagmesh/segmentation/Error.h"
 
@@ -229,10 +230,9 @@ LandmarkSet pairLandmarks(const std::vector<SliceContours>& slices, const Eigen:
         continue;
       const Eigen::MatrixX3d& P = endo ? s.endo : s.epi;
       const CutPolyline& M = endo && curves.size() == 2 ? curves[1] : curves[0];
-      const auto qi = openContourSamples(P, im, s.normal, o.longAxisPoints);
-      const auto qm = openContourSamples(M.points, mo, pc.modelNormal, o.longAxisPoints);
-      for (int k = 0; k < o.longAxisPoints; ++k)
-        add(s, endo ? "endo" : "epi", k, pointAt(P, qi[k]), modelSample(M, qm[k]));
+      const PairedSamples q = openPairedSamples(P, im, s.normal, M.points, mo, pc.modelNormal, o.longAxisPoints);
+      for (std::size_t k = 0; k < q.image.size(); ++k)
+        add(s, endo ? "endo" : "epi", static_cast<int>(k), pointAt(P, q.image[k]), modelSample(M, q.model[k]));
       if (!endo && o.apex) {
         const auto ti = apexOfOpenContour(P, im), tm = apexOfOpenContour(M.points, mo);
         if (ti && tm)

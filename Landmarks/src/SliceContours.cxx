@@ -1,5 +1,6 @@
 #include "tagmesh/landmarks/SliceContours.h"
 
+#include "tagmesh/landmarks/ContourGaps.h"
 #include "tagmesh/segmentation/Error.h"
 
 #include <Eigen/Eigenvalues>
@@ -28,16 +29,10 @@ Eigen::MatrixX3d toMatrix(std::vector<const ContourPoint*> pts, const std::strin
   return P;
 }
 
-// Its ends lie farther apart than 5 median steps (the gap rule of contours drawn as pieces).
+// Its ends lie farther apart than a gap (the rule of contours drawn as pieces).
 bool isOpenCurve(const Eigen::MatrixX3d& P)
 {
-  if (P.rows() < 3)
-    return false;
-  std::vector<double> steps;
-  for (Eigen::Index i = 1; i < P.rows(); ++i)
-    steps.push_back((P.row(i) - P.row(i - 1)).norm());
-  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
-  return (P.row(P.rows() - 1) - P.row(0)).norm() > 5 * steps[steps.size() / 2];
+  return P.rows() >= 3 && (P.row(P.rows() - 1) - P.row(0)).norm() > gapThreshold(P);
 }
 
 // An open curve whose rows start anywhere along it (tables whose rows were shifted

@@ -6,7 +6,7 @@
 // row per subject and configuration, and the medians, and writes defects.csv.
 //
 //   TagMeshFitDefectSweep [--tagmesh EXE] [--work DIR] [--seeds N] [--from S] [--max-shift MM]
-//                         [--noise PX] [--drop-slices N] [--no-epi-arcs] [--no-la-gaps]
+//                         [--noise PX] [--drop-slices N] [--no-epi-arcs] [--no-la-gaps] [--wide-la-gaps]
 //                         [--no-cyclic-shift] [--clean] [--config NAME=OPTIONS]...
 // --clean fits the true contours as they are (no defect); each --config is another fit of the
 // same defected contours with extra `tagmesh fit` options ("exact=--exact").
@@ -99,6 +99,8 @@ Settings parse(int argc, char** argv)
       s.defects.openEpiArcs = false;
     else if (a == "--no-la-gaps")
       s.defects.laGaps = false;
+    else if (a == "--wide-la-gaps")
+      s.defects.wideLaGaps = true;
     else if (a == "--no-cyclic-shift")
       s.defects.cyclicShift = false;
     else if (a == "--clean")

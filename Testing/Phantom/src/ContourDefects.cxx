@@ -73,17 +73,39 @@ Eigen::MatrixX3d openEpicardium(const Eigen::MatrixX3d& P, double step, Random& 
   return rows(P, keep);
 }
 
-/// An open LA curve with a gap of `lo`-`hi` mm in the basal 40 % of one of its sides.
-Eigen::MatrixX3d withBasalGap(const Eigen::MatrixX3d& P, double step, double lo, double hi, Random& rng)
+/// An open LA curve with a gap of `lo`-`hi` mm in the basal `basal` fraction of one of its
+/// sides: the last rows' side when `side` is 1, the first rows' when 0, either when -1. Sets
+/// `side` to the side taken.
+Eigen::MatrixX3d withBasalGap(const Eigen::MatrixX3d& P, double step, double lo, double hi, Random& rng,
+                              double basal = 0.4, int* side = nullptr)
 {
   const Eigen::Index n = P.rows();
   const Eigen::Index len = std::max<Eigen::Index>(1, std::lround(rng.uniform(lo, hi) / step));
-  const Eigen::Index side = std::max<Eigen::Index>(1, static_cast<Eigen::Index>(0.4 * n) - len);
-  Eigen::Index from = 1 + static_cast<Eigen::Index>(rng.uniform() * side);
-  if (rng.uniform() < 0.5)
+  const Eigen::Index room = std::max<Eigen::Index>(1, static_cast<Eigen::Index>(basal * n) - len);
+  Eigen::Index from = 1 + static_cast<Eigen::Index>(rng.uniform() * room);
+  const bool last = side && *side >= 0 ? *side == 1 : rng.uniform() < 0.5;
+  if (side)
+    *side = last ? 1 : 0;
+  if (last)
     from = n - 1 - from - len;
   from = std::clamp<Eigen::Index>(from, 1, std::max<Eigen::Index>(1, n - 1 - len));
   return rows(P, withoutRun(n, from, len));
+}
+
+/// The gaps of real contours (the valve, the outflow tract, wall hidden by fat or blur):
+/// epicardium 25-40 mm anywhere along one side and, half of the time, 20-30 mm in the basal
+/// half of the other; endocardium, half of the time, 10-25 mm in the basal half.
+Eigen::MatrixX3d withWideGaps(Eigen::MatrixX3d P, bool epi, double step, Random& rng)
+{
+  if (!epi)
+    return rng.uniform() < 0.5 ? withBasalGap(P, step, 10, 25, rng, 0.5) : P;
+  int side = -1;
+  P = withBasalGap(P, step, 25, 40, rng, 0.95, &side);
+  if (rng.uniform() < 0.5) {
+    side = 1 - side;
+    P = withBasalGap(P, step, 20, 30, rng, 0.5, &side);
+  }
+  return P;
 }
 
 void append(std::vector<ContourPoint>& out, const std::string& slice, int frame, const std::string& label,
@@ -170,7 +192,9 @@ DefectedContours applyContourDefects(const std::vector<ContourPoint>& truth, int
       }
       if (closed && label == "epi" && o.openEpiArcs)
         P = openEpicardium(P, step, rng);
-      if (!closed && o.laGaps && (label == "epi" || rng.uniform() < 0.5))
+      if (!closed && o.wideLaGaps)
+        P = withWideGaps(P, label == "epi", step, rng);
+      else if (!closed && o.laGaps && (label == "epi" || rng.uniform() < 0.5))
         P = label == "epi" ? withBasalGap(P, step, 10, 30, rng) : withBasalGap(P, step, 5, 15, rng);
       if (!closed && o.cyclicShift) {
         if (rng.uniform() < 0.5)

@@ -3,6 +3,7 @@
 // (breath-hold shifts up to 5 mm, drawing noise, 2 px spacing, open SA epicardial arcs, LA
 // pieces, rows starting anywhere), fitted by the tagmesh command against the true surface.
 #include "tagmesh/phantom/ContourDefects.h"
+#include "tagmesh/segmentation/LandmarkTable.h"
 #include "tagmesh/segmentation/StudyManifest.h"
 #include "tagmesh/test/TestSupport.h"
 
@@ -126,4 +127,44 @@ TEST(ContourDefects, TheFitCorrectsTheShiftsAndBeatsTheBaselines)
     else
       EXPECT_EQ(rn.exitCode, 2) << rn.err;
   }
+}
+
+TEST(ContourDefects, LongAxisPiecesArePairedPieceByPiece)
+{
+  // LA contours with the gaps of real ones (25-40 mm of epicardium, a second gap half of the
+  // time): no image landmark may stand on a gap's chord, where no point was drawn, and the fit
+  // still meets the bounds (wide gaps measured on seeds 1-10: at most 0.61 mm).
+  const Subject s = writeSubject(34, 7, 3);
+  ContourDefectOptions o;
+  o.seed = 34;
+  o.wideLaGaps = true;
+  const DefectedContours d = applyContourDefects(s.truth, 0, s.roles, o);
+  writeContours(d.points, s.dir / "contours.csv");
+  const auto r = test::runTagmesh("fit --no-fem --contours " + (s.dir / "contours.csv").string() +
+                                  " --truth " + (s.dir / "study/truth/surface_f00.vtp").string() + " -o " +
+                                  (s.dir / "wide").string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = readJson(s.dir / "wide/summary.json");
+  EXPECT_LE(j["distance_to_truth_mm"]["mean"].get<double>(), 0.8);
+  EXPECT_EQ(j["folds"]["fitted"]["self_intersecting_triangles"], 0);
+  // The contours as the fit used them: each slice moved by its estimated shift.
+  std::map<std::string, Eigen::Vector3d> shift;
+  for (const auto& e : j["slice_correction"]["slices"])
+    shift[e["slice"]] = Eigen::Vector3d(e["shift_mm"][0], e["shift_mm"][1], e["shift_mm"][2]);
+  int checked = 0, views = 0;
+  for (const LandmarkPair& p : readLandmarks(s.dir / "wide/landmarks.csv")) {
+    if (p.label != "LA/endo" && p.label != "LA/epi")
+      continue;
+    double nearest = 1e9;
+    for (const ContourPoint& c : d.points)
+      if (c.slice == p.slice && "LA/" + c.label == p.label)
+        nearest = std::min(nearest, (c.x + shift[p.slice] - p.image).norm());
+    // Between two drawn points 2.8 mm apart, after smoothing: within 3 mm of one.
+    EXPECT_LT(nearest, 3.0) << p.slice << " " << p.label << " landmark " << p.index;
+    ++checked;
+  }
+  for (const auto& [slice, role] : s.roles)
+    if (role == SliceRole::LA)
+      ++views;
+  EXPECT_GE(checked, 2 * 12 * views - 6); // about 12 per contour, whatever its pieces
 }

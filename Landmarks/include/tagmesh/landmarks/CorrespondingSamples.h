@@ -22,6 +22,14 @@ std::vector<ArcPosition> closedContourSamples(const Eigen::MatrixX3d& P, const L
 std::vector<ArcPosition> openContourSamples(const Eigen::MatrixX3d& P, const LVFrame& frame,
                                             const Eigen::Vector3d& planeNormal, int count);
 
+/// The unit direction in the plane of `planeNormal` across the axis, on the reference side
+/// (angle in (-90, 90] degrees from the reference).
+Eigen::Vector3d acrossAxis(const LVFrame& frame, const Eigen::Vector3d& planeNormal);
+
+/// Whether the open polyline P starts at its end on the reference side (the order in which
+/// openContourSamples samples it).
+bool startsOnReferenceSide(const Eigen::MatrixX3d& P, const LVFrame& frame, const Eigen::Vector3d& planeNormal);
+
 /// The vertex of the open polyline P farthest towards the apex, when it lies between the
 /// ends by at least a fifth of the curve's length (the curve turns round the apex).
 std::optional<ArcPosition> apexOfOpenContour(const Eigen::MatrixX3d& P, const LVFrame& frame);

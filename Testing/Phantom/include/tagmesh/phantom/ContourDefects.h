@@ -23,6 +23,10 @@ struct ContourDefectOptions {
   double spacingPx = 2;      ///< points resampled this far apart along the contour, pixels
   bool openEpiArcs = true;   ///< SA epicardium: free-wall arc, then septal points, 3-6 mm gaps at both insertions
   bool laGaps = true;        ///< LA epicardium: a 10-30 mm gap in its basal 40 % (endocardium: 5-15 mm, half of them)
+  /// LA contours with the gaps of real ones instead (valve, outflow tract, hidden wall):
+  /// epicardium 25-40 mm anywhere along one side, half of the time a second one of 20-30 mm in
+  /// the basal half of the other; endocardium, half of the time, 10-25 mm in the basal half.
+  bool wideLaGaps = false;
   bool cyclicShift = true;   ///< SA contours start anywhere; LA contours run either way and start anywhere
   int dropSlices = 0;        ///< SA slices left out (never the most basal or apical)
   std::uint64_t seed = 1;
