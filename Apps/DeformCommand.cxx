@@ -81,7 +81,9 @@ void addDeformCommand(CLI::App& app, const GlobalOptions& global)
       writeTriangleMesh(fitted, stage.path("tps.vtp"));
     } else {
       a->o.slide = !a->noSliding;
-      const SurfaceFit fit = fitSurface(model, lm.model, lm.image, a->o);
+      SurfaceFitOptions o = a->o;
+      o.landmarkWeights = lm.weight; // the table's weight column (1 without it)
+      const SurfaceFit fit = fitSurface(model, lm.model, lm.image, o);
       fitted = fit.fitted;
       onFitted = fit.landmarks;
       writeTriangleMesh(fit.pass1, stage.path("pass1.vtp"));

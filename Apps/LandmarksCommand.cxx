@@ -57,7 +57,7 @@ void addLandmarksCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("-o,--output", a->out, "Output folder")->required();
   cmd->add_option("--frame", a->frame, "Frame of the contours to use")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--mapping", a->mapping, "JSON column/label/role mapping of a foreign contour table (docs/formats.md)");
-  cmd->add_option("--column", a->columns, "Column mapping FIELD=COLUMN (x, y, z, slice, label, frame, index)");
+  cmd->add_option("--column", a->columns, "Column mapping FIELD=COLUMN (x, y, z, slice, label, frame, index, weight)");
   cmd->add_option("--label", a->labels, "Label mapping VALUE=endo|epi");
   cmd->add_option("--role", a->roles, "Slice role SLICE=SA|LA (default: from the planes' orientation)");
   cmd->add_option("--sa-points", a->o.shortAxisPoints, "Landmarks per short-axis contour")
@@ -81,7 +81,7 @@ void addLandmarksCommand(CLI::App& app, const GlobalOptions& global)
       const auto [field, column] = splitPair(s, "--column");
       std::string* f = columns.field(field);
       if (!f)
-        throw Error("--column " + s + ": unknown field '" + field + "' (x, y, z, slice, label, frame, index)");
+        throw Error("--column " + s + ": unknown field '" + field + "' (x, y, z, slice, label, frame, index, weight)");
       *f = column;
     }
     for (const std::string& s : a->labels) {

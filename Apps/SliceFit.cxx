@@ -106,7 +106,9 @@ SliceFit fitSlices(const std::vector<SliceContours>& slices, const PreparedModel
       attract.push_back(std::move(ring));
       ++out.rings;
     }
-  out.checked = fitSurfaceFoldFree(prepared, out.embedded.model, out.embedded.image, r.fit, out.base, attract);
+  SurfaceFitOptions o = r.fit;
+  o.landmarkWeights = out.embedded.weight;
+  out.checked = fitSurfaceFoldFree(prepared, out.embedded.model, out.embedded.image, o, out.base, attract);
   return out;
 }
 

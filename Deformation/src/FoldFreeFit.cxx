@@ -32,7 +32,9 @@ FoldFreeFit fitSurfaceFoldFree(const PreparedModel& model, const std::vector<Sur
     FitAttempt a;
     a.weight = o.lsd.weight;
     a.folds = surfaceFolds(fit.fitted, &fit.aligned, fo.floor);
-    a.meanResidual = (surfacePointPositions(fit.landmarks, fit.fitted) - imageLandmarks).rowwise().norm().mean();
+    const Eigen::VectorXd r = (surfacePointPositions(fit.landmarks, fit.fitted) - imageLandmarks).rowwise().norm();
+    const Eigen::VectorXd& w = options.landmarkWeights;
+    a.meanResidual = w.size() == r.size() ? r.dot(w) / w.sum() : r.mean(); // as the landmarks weigh
     a.sound = a.folds.sound() && a.meanResidual <= fo.maxMeanResidualMm;
     out.attempts.push_back(a);
     if (a.sound) {

@@ -13,9 +13,11 @@ EmbeddedLandmarks embedLandmarks(const std::vector<LandmarkPair>& pairs, const T
   Eigen::MatrixX3d modelPts(n, 3);
   EmbeddedLandmarks out;
   out.image.resize(n, 3);
+  out.weight.resize(n);
   for (Eigen::Index k = 0; k < n; ++k) {
     modelPts.row(k) = pairs[k].model.transpose();
     out.image.row(k) = pairs[k].image.transpose();
+    out.weight[k] = pairs[k].weight;
   }
   const std::vector<SurfacePoint> closest = embedOnSurface(modelPts, model);
   for (Eigen::Index k = 0; k < n; ++k) {

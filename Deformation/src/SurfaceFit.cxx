@@ -15,6 +15,19 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+// Row scales of the landmarks' weights (energy weights, scaled to a mean of 1).
+Eigen::VectorXd landmarkRowScales(const Eigen::VectorXd& w, Eigen::Index count)
+{
+  if (w.size() == 0)
+    return Eigen::VectorXd::Ones(count);
+  if (w.size() != count)
+    throw Error("surface fit: " + std::to_string(w.size()) + " landmark weights for " + std::to_string(count) +
+                " landmarks");
+  if (!w.allFinite() || (w.array() <= 0).any())
+    throw Error("surface fit: landmark weights must be positive and finite");
+  return (w / w.mean()).cwiseSqrt();
+}
+
 /// The points `onModel` (on the model's surface, near the triangles of `original`) embedded
 /// in `moved`, a tangentially relaxed copy of the model: the closest point among the
 /// triangles around the original triangle's vertices (pass 1 moves vertices by a fraction of
@@ -98,7 +111,8 @@ SurfaceFit fitSurface(const PreparedModel& pm, const std::vector<SurfacePoint>& 
   std::vector<SurfacePoint> controls;
   Eigen::MatrixX3d targets;
   fit.lsd = fit.aligned;
-  Eigen::VectorXd landmarkScales = Eigen::VectorXd::Ones(imageLandmarks.rows()); // robust rounds lower some
+  const Eigen::VectorXd priorScales = landmarkRowScales(o.landmarkWeights, imageLandmarks.rows());
+  Eigen::VectorXd landmarkScales = priorScales; // robust rounds lower some
   // LSD through the landmarks and the soft points `extra` (with the base limit when given).
   const auto deform = [&](const std::vector<SurfacePoint>& extra, const Eigen::MatrixX3d& extraTargets, double scale) {
     std::vector<SurfacePoint> points = fit.landmarks;
@@ -138,10 +152,10 @@ SurfaceFit fitSurface(const PreparedModel& pm, const std::vector<SurfacePoint>& 
   for (int round = 0; round < o.robustRounds; ++round) {
     const Eigen::VectorXd r = (surfacePointPositions(fit.landmarks, fit.lsd) - imageLandmarks).rowwise().norm();
     for (Eigen::Index i = 0; i < r.size(); ++i)
-      landmarkScales[i] = r[i] > o.huberMm ? std::sqrt(o.huberMm / r[i]) : 1.0;
+      landmarkScales[i] = priorScales[i] * (r[i] > o.huberMm ? std::sqrt(o.huberMm / r[i]) : 1.0);
     deform(attracted.points, attracted.targets, o.contours.scale);
   }
-  fit.downweightedLandmarks = static_cast<int>((landmarkScales.array() < 1).count());
+  fit.downweightedLandmarks = static_cast<int>((landmarkScales.array() < priorScales.array()).count());
   fit.secondsLsd = since(t);
   t = Clock::now();
   // Pass 2 keeps the limited vertices where LSD held them, as it keeps the landmarks.

@@ -12,7 +12,7 @@ namespace tagmesh {
 std::string* ContourColumns::field(const std::string& name)
 {
   return name == "x" ? &x : name == "y" ? &y : name == "z" ? &z : name == "slice" ? &slice : name == "label" ? &label
-       : name == "frame" ? &frame : name == "index" ? &index : nullptr;
+       : name == "frame" ? &frame : name == "index" ? &index : name == "weight" ? &weight : nullptr;
 }
 
 ContourColumns readContourColumns(const std::filesystem::path& path)
@@ -44,7 +44,7 @@ ContourColumns readContourColumns(const std::filesystem::path& path)
     for (const auto& [key, value] : j["columns"].items()) {
       std::string* field = c.field(key);
       if (!field)
-        throw Error(path.string() + ": columns: unknown field '" + key + "' (x, y, z, slice, label, frame, index)");
+        throw Error(path.string() + ": columns: unknown field '" + key + "' (x, y, z, slice, label, frame, index, weight)");
       *field = text("columns." + key, value);
     }
   if (j.contains("labels"))
@@ -65,7 +65,7 @@ std::vector<ContourPoint> readExternalContours(const std::filesystem::path& path
   const CsvTable t = CsvTable::read(path);
   const std::size_t cx = t.column(c.x), cy = t.column(c.y), cz = t.column(c.z), cs = t.column(c.slice),
                     cl = t.column(c.label);
-  const bool hasFrame = t.hasColumn(c.frame), hasIndex = t.hasColumn(c.index);
+  const bool hasFrame = t.hasColumn(c.frame), hasIndex = t.hasColumn(c.index), hasWeight = t.hasColumn(c.weight);
   std::vector<ContourPoint> out;
   for (std::size_t r = 0; r < t.rowCount(); ++r) {
     ContourPoint p;
@@ -82,6 +82,12 @@ std::vector<ContourPoint> readExternalContours(const std::filesystem::path& path
       throw Error(path.string() + ": row " + std::to_string(r + 1) + ", column '" + c.frame + "': frame " +
                   std::to_string(p.frame) + " is negative");
     p.index = hasIndex ? t.smallInteger(r, t.column(c.index)) : static_cast<int>(r);
+    if (hasWeight) {
+      p.weight = t.number(r, t.column(c.weight));
+      if (!(p.weight > 0) || p.weight > 1e3)
+        throw Error(path.string() + ": row " + std::to_string(r + 1) + ", column '" + c.weight + "': " +
+                    formatNumber(p.weight) + " is not a weight (a positive number, at most 1000)");
+    }
     out.push_back(p);
   }
   if (out.empty())

@@ -92,14 +92,19 @@ std::optional<Kind> kindOf(const std::string& type)
   return it == known.end() ? std::nullopt : std::optional<Kind>(it->second);
 }
 
+struct WallPoint {
+  Eigen::Vector3d x;
+  double weight = 1;
+};
+
 /// The free-wall arc followed by the septal points in the direction that continues it.
-std::vector<Eigen::Vector3d> joined(std::vector<Eigen::Vector3d> arc, std::vector<Eigen::Vector3d> septum)
+std::vector<WallPoint> joined(std::vector<WallPoint> arc, std::vector<WallPoint> septum)
 {
   if (arc.empty() || septum.empty()) {
     arc.insert(arc.end(), septum.begin(), septum.end());
     return arc;
   }
-  if ((arc.back() - septum.back()).norm() < (arc.back() - septum.front()).norm())
+  if ((arc.back().x - septum.back().x).norm() < (arc.back().x - septum.front().x).norm())
     std::reverse(septum.begin(), septum.end());
   arc.insert(arc.end(), septum.begin(), septum.end());
   return arc;
@@ -115,7 +120,8 @@ GuidePoints readGuidePoints(const std::filesystem::path& file, const std::filesy
                     cid = t.column("frameID"), ctime = t.column("time frame");
   GuidePoints out;
   // (time frame, frameID) -> endo, epi arc, septum
-  std::map<std::pair<int, std::string>, std::array<std::vector<Eigen::Vector3d>, 3>> walls;
+  std::map<std::pair<int, std::string>, std::array<std::vector<WallPoint>, 3>> walls;
+  const bool weighted = t.hasColumn("weight");
   for (std::size_t r = 0; r < t.rowCount(); ++r) {
     const std::string where = file.string() + " row " + std::to_string(r + 2);
     const std::string type = t.text(r, ctype), id = t.text(r, cid);
@@ -127,6 +133,9 @@ GuidePoints readGuidePoints(const std::filesystem::path& file, const std::filesy
     const SliceRole role = type.rfind("LAX_", 0) == 0 ? SliceRole::LA : SliceRole::SA;
     const Eigen::Vector3d x(t.number(r, cx), t.number(r, cy), t.number(r, cz));
     const int frame = t.smallInteger(r, ctime);
+    const double w = weighted ? t.number(r, t.column("weight")) : 1.0;
+    if (!(w > 0) || w > 1e3)
+      throw Error(where + ": weight " + formatNumber(w) + " is not a weight (a positive number, at most 1000)");
     if (kind == Kind::Other) {
       ++out.leftOut[type];
       continue;
@@ -146,11 +155,11 @@ GuidePoints readGuidePoints(const std::filesystem::path& file, const std::filesy
     if (known != out.roles.end() && known->second != role)
       throw Error(where + ": image " + id + " has both SAX and LAX contours");
     out.roles[id] = role;
-    walls[{frame, id}][kind == Kind::Endo ? 0 : kind == Kind::Epi ? 1 : 2].push_back(x);
+    walls[{frame, id}][kind == Kind::Endo ? 0 : kind == Kind::Epi ? 1 : 2].push_back({x, w});
   }
   std::map<int, std::set<std::string>> slicesOf;
   for (const auto& [key, w] : walls) {
-    const std::vector<Eigen::Vector3d> epi = joined(w[1], w[2]);
+    const std::vector<WallPoint> epi = joined(w[1], w[2]);
     for (const auto& [label, pts] : {std::make_pair(std::string("endo"), w[0]), std::make_pair(std::string("epi"), epi)})
       for (std::size_t k = 0; k < pts.size(); ++k) {
         ContourPoint p;
@@ -158,7 +167,8 @@ GuidePoints readGuidePoints(const std::filesystem::path& file, const std::filesy
         p.frame = key.first;
         p.label = label;
         p.index = static_cast<int>(k);
-        p.x = pts[k];
+        p.x = pts[k].x;
+        p.weight = pts[k].weight;
         out.contours.push_back(p);
       }
     slicesOf[key.first].insert(key.second);

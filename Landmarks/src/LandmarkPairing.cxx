@@ -40,6 +40,15 @@ struct ModelSample {
   Eigen::Vector3d bary;
 };
 
+// The point weight of a contour at `q` (1 without weights).
+double weightAt(const Eigen::VectorXd& w, const ArcPosition& q)
+{
+  if (w.size() == 0)
+    return 1.0;
+  const Eigen::Index a = q.segment % w.size(), b = (q.segment + 1) % w.size();
+  return (1 - q.t) * w[a] + q.t * w[b];
+}
+
 ModelSample modelSample(const CutPolyline& c, const ArcPosition& q)
 {
   const Eigen::Vector3d b = (1 - q.t) * c.segmentStart[q.segment] + q.t * c.segmentEnd[q.segment];
@@ -95,7 +104,7 @@ LandmarkSet pairLandmarks(const std::vector<SliceContours>& slices, const Eigen:
 
   long id = 1;
   auto add = [&](const SliceContours& s, const std::string& label, int index, const Eigen::Vector3d& image,
-                 const ModelSample& m) {
+                 const ModelSample& m, double weight) {
     LandmarkPair p;
     p.id = id++;
     p.label = std::string(s.role == SliceRole::SA ? "SA/" : "LA/") + label;
@@ -106,6 +115,7 @@ LandmarkSet pairLandmarks(const std::vector<SliceContours>& slices, const Eigen:
     p.triangle = m.triangle;
     p.u = m.bary[1];
     p.v = m.bary[2];
+    p.weight = weight;
     out.pairs.push_back(p);
   };
 
@@ -173,8 +183,9 @@ LandmarkSet pairLandmarks(const std::vector<SliceContours>& slices, const Eigen:
                       " (a long-axis slice taken for short-axis? name the roles with --mapping)");
         }
         qm = closedContourSamples(M.points, mo, modelCentre, o.shortAxisPoints);
+        const Eigen::VectorXd& w = endo ? s.endoWeight : s.epiWeight;
         for (int k = 0; k < o.shortAxisPoints; ++k)
-          add(s, endo ? "endo" : "epi", k, pointAt(P, qi[k]), modelSample(M, qm[k]));
+          add(s, endo ? "endo" : "epi", k, pointAt(P, qi[k]), modelSample(M, qm[k]), weightAt(w, qi[k]));
       }
       continue;
     }
@@ -231,12 +242,14 @@ LandmarkSet pairLandmarks(const std::vector<SliceContours>& slices, const Eigen:
       const Eigen::MatrixX3d& P = endo ? s.endo : s.epi;
       const CutPolyline& M = endo && curves.size() == 2 ? curves[1] : curves[0];
       const PairedSamples q = openPairedSamples(P, im, s.normal, M.points, mo, pc.modelNormal, o.longAxisPoints);
+      const Eigen::VectorXd& w = endo ? s.endoWeight : s.epiWeight;
       for (std::size_t k = 0; k < q.image.size(); ++k)
-        add(s, endo ? "endo" : "epi", static_cast<int>(k), pointAt(P, q.image[k]), modelSample(M, q.model[k]));
+        add(s, endo ? "endo" : "epi", static_cast<int>(k), pointAt(P, q.image[k]), modelSample(M, q.model[k]),
+            weightAt(w, q.image[k]) * (q.atGap[k] ? o.gapEndWeight : 1.0));
       if (!endo && o.apex) {
         const auto ti = apexOfOpenContour(P, im), tm = apexOfOpenContour(M.points, mo);
         if (ti && tm)
-          add(s, "apex", 0, pointAt(P, *ti), modelSample(M, *tm));
+          add(s, "apex", 0, pointAt(P, *ti), modelSample(M, *tm), weightAt(s.epiWeight, *ti));
       }
     }
   }

@@ -76,7 +76,7 @@ PairedSamples openPairedSamples(const Eigen::MatrixX3d& P, const LVFrame& imageF
 {
   auto whole = [&] {
     return PairedSamples{openContourSamples(P, imageFrame, imageNormal, count),
-                         openContourSamples(M, modelFrame, modelNormal, count)};
+                         openContourSamples(M, modelFrame, modelNormal, count), std::vector<char>(count, 0)};
   };
   if (P.rows() < 3 || M.rows() < 2 || contourGaps(P, false).empty())
     return whole();
@@ -113,6 +113,7 @@ PairedSamples openPairedSamples(const Eigen::MatrixX3d& P, const LVFrame& imageF
       const double s = static_cast<double>(j) / (n - 1);
       out.image.push_back(image.given(i0 + s * (i1 - i0)));
       out.model.push_back(model.given(m0 + s * (m1 - m0)));
+      out.atGap.push_back((j == 0 && k > 0) || (j == n - 1 && k + 1 < pieces.size()));
     }
   }
   return out;

@@ -12,7 +12,12 @@
 namespace tagmesh {
 namespace {
 
-Eigen::MatrixX3d toMatrix(std::vector<const ContourPoint*> pts, const std::string& what)
+struct Polyline {
+  Eigen::MatrixX3d P;
+  Eigen::VectorXd weight;
+};
+
+Polyline toPolyline(std::vector<const ContourPoint*> pts, const std::string& what)
 {
   std::sort(pts.begin(), pts.end(), [](const ContourPoint* a, const ContourPoint* b) { return a->index < b->index; });
   for (std::size_t i = 1; i < pts.size(); ++i)
@@ -20,13 +25,16 @@ Eigen::MatrixX3d toMatrix(std::vector<const ContourPoint*> pts, const std::strin
       throw Error(what + ": index " + std::to_string(pts[i]->index) + " appears twice");
   if (pts.size() < 3)
     throw Error(what + ": a contour needs at least 3 points, found " + std::to_string(pts.size()));
-  Eigen::MatrixX3d P(pts.size(), 3);
+  Polyline out{Eigen::MatrixX3d(pts.size(), 3), Eigen::VectorXd(pts.size())};
   for (std::size_t i = 0; i < pts.size(); ++i) {
     if (!pts[i]->x.allFinite())
       throw Error(what + ": point " + std::to_string(pts[i]->index) + " has non-finite coordinates");
-    P.row(i) = pts[i]->x.transpose();
+    out.P.row(i) = pts[i]->x.transpose();
+    out.weight[i] = pts[i]->weight;
   }
-  return P;
+  if ((out.weight.array() == 1).all())
+    out.weight.resize(0);
+  return out;
 }
 
 // Its ends lie farther apart than a gap (the rule of contours drawn as pieces).
@@ -36,13 +44,13 @@ bool isOpenCurve(const Eigen::MatrixX3d& P)
 }
 
 // An open curve whose rows start anywhere along it (tables whose rows were shifted
-// cyclically): rotated so that its widest step, the opening at the base, falls between its
-// last point and its first.
-Eigen::MatrixX3d openAtWidestStep(const Eigen::MatrixX3d& P)
+// cyclically): the row to start from so that its widest step, the opening at the base, falls
+// between its last point and its first.
+Eigen::Index widestStepEnd(const Eigen::MatrixX3d& P)
 {
   const Eigen::Index n = P.rows();
   if (n < 3)
-    return P;
+    return 0;
   Eigen::Index widest = n - 1; // the step from row n-1 back to row 0
   double best = (P.row(0) - P.row(n - 1)).norm();
   for (Eigen::Index i = 0; i + 1 < n; ++i) {
@@ -52,12 +60,23 @@ Eigen::MatrixX3d openAtWidestStep(const Eigen::MatrixX3d& P)
       widest = i;
     }
   }
-  if (widest == n - 1)
+  return (widest + 1) % n;
+}
+
+template <typename M>
+M rotatedRows(const M& P, Eigen::Index first)
+{
+  if (first == 0 || P.rows() == 0)
     return P;
-  Eigen::MatrixX3d out(n, 3);
-  for (Eigen::Index k = 0; k < n; ++k)
-    out.row(k) = P.row((widest + 1 + k) % n);
+  M out(P.rows(), P.cols());
+  for (Eigen::Index k = 0; k < P.rows(); ++k)
+    out.row(k) = P.row((first + k) % P.rows());
   return out;
+}
+
+Eigen::MatrixX3d openAtWidestStep(const Eigen::MatrixX3d& P)
+{
+  return rotatedRows(P, widestStepEnd(P));
 }
 
 } // namespace
@@ -83,10 +102,16 @@ std::vector<SliceContours> groupSliceContours(const std::vector<ContourPoint>& p
     SliceContours s;
     s.slice = name;
     auto& labels = bySlice[name];
-    if (labels.count("endo"))
-      s.endo = toMatrix(labels["endo"], "contours: slice " + name + " endo");
-    if (labels.count("epi"))
-      s.epi = toMatrix(labels["epi"], "contours: slice " + name + " epi");
+    if (labels.count("endo")) {
+      Polyline c = toPolyline(labels["endo"], "contours: slice " + name + " endo");
+      s.endo = std::move(c.P);
+      s.endoWeight = std::move(c.weight);
+    }
+    if (labels.count("epi")) {
+      Polyline c = toPolyline(labels["epi"], "contours: slice " + name + " epi");
+      s.epi = std::move(c.P);
+      s.epiWeight = std::move(c.weight);
+    }
     Eigen::MatrixX3d all(s.endo.rows() + s.epi.rows(), 3);
     all << s.endo, s.epi;
     s.planePoint = all.colwise().mean().transpose();
@@ -119,9 +144,11 @@ std::vector<SliceContours> groupSliceContours(const std::vector<ContourPoint>& p
     s.role = it != roles.end() ? it->second
                                : (parallel && !(oneGroup && isOpenCurve(openAtWidestStep(s.endo))) ? SliceRole::SA : SliceRole::LA);
     if (s.role == SliceRole::LA)
-      for (Eigen::MatrixX3d* c : {&s.endo, &s.epi})
-        if (c->rows() >= 3)
-          *c = openAtWidestStep(*c);
+      for (auto [c, w] : {std::pair{&s.endo, &s.endoWeight}, std::pair{&s.epi, &s.epiWeight}}) {
+        const Eigen::Index first = widestStepEnd(*c);
+        *c = rotatedRows(*c, first);
+        *w = rotatedRows(*w, first);
+      }
   }
   return out;
 }

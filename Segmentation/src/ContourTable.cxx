@@ -3,6 +3,8 @@
 #include "tagmesh/segmentation/CsvTable.h"
 #include "tagmesh/segmentation/Error.h"
 
+#include <algorithm>
+
 namespace tagmesh {
 
 std::vector<ContourPoint> readContours(const std::filesystem::path& path)
@@ -12,6 +14,7 @@ std::vector<ContourPoint> readContours(const std::filesystem::path& path)
                     cx = t.column("x"), cy = t.column("y"), cz = t.column("z");
   const bool pixel = t.hasColumn("u") && t.hasColumn("v");
   const std::size_t cu = pixel ? t.column("u") : 0, cv = pixel ? t.column("v") : 0;
+  const bool weighted = t.hasColumn("weight");
   std::vector<ContourPoint> out;
   out.reserve(t.rowCount());
   for (std::size_t r = 0; r < t.rowCount(); ++r) {
@@ -31,6 +34,12 @@ std::vector<ContourPoint> readContours(const std::filesystem::path& path)
       p.u = t.number(r, cu);
       p.v = t.number(r, cv);
     }
+    if (weighted) {
+      p.weight = t.number(r, t.column("weight"));
+      if (!(p.weight > 0) || p.weight > 1e3)
+        throw Error(path.string() + ": row " + std::to_string(r + 1) + ", column 'weight': " + formatNumber(p.weight) +
+                    " is not a weight (a positive number, at most 1000)");
+    }
     out.push_back(std::move(p));
   }
   return out;
@@ -38,10 +47,20 @@ std::vector<ContourPoint> readContours(const std::filesystem::path& path)
 
 void writeContours(const std::vector<ContourPoint>& points, const std::filesystem::path& path)
 {
-  CsvTable t({"slice", "frame", "label", "index", "x", "y", "z", "u", "v"});
-  for (const auto& p : points)
-    t.addRow({p.slice, std::to_string(p.frame), p.label, std::to_string(p.index), formatNumber(p.x[0], 4),
-              formatNumber(p.x[1], 4), formatNumber(p.x[2], 4), formatNumber(p.u, 3), formatNumber(p.v, 3)});
+  // The weight column only when some point has a weight of its own (tables stay as they were).
+  const bool weighted = std::any_of(points.begin(), points.end(), [](const ContourPoint& p) { return p.weight != 1; });
+  std::vector<std::string> header = {"slice", "frame", "label", "index", "x", "y", "z", "u", "v"};
+  if (weighted)
+    header.push_back("weight");
+  CsvTable t(header);
+  for (const auto& p : points) {
+    std::vector<std::string> row = {p.slice, std::to_string(p.frame), p.label, std::to_string(p.index),
+                                    formatNumber(p.x[0], 4), formatNumber(p.x[1], 4), formatNumber(p.x[2], 4),
+                                    formatNumber(p.u, 3), formatNumber(p.v, 3)};
+    if (weighted)
+      row.push_back(formatNumber(p.weight, 4));
+    t.addRow(row);
+  }
   t.write(path);
 }
 

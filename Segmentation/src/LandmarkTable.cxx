@@ -38,6 +38,12 @@ std::vector<LandmarkPair> readLandmarks(const std::filesystem::path& path)
       p.u = t.number(r, t.column("bary_u"));
       p.v = t.number(r, t.column("bary_v"));
     }
+    if (t.hasColumn("weight")) {
+      p.weight = t.number(r, t.column("weight"));
+      if (!(p.weight > 0) || p.weight > 1e3)
+        throw Error(path.string() + ": row " + std::to_string(r + 1) + ", column 'weight': " + formatNumber(p.weight) +
+                    " is not a weight (a positive number, at most 1000)");
+    }
     out.push_back(p);
   }
   if (out.empty())
@@ -48,11 +54,12 @@ std::vector<LandmarkPair> readLandmarks(const std::filesystem::path& path)
 void writeLandmarks(const std::vector<LandmarkPair>& pairs, const std::filesystem::path& path)
 {
   CsvTable t({"id", "label", "slice", "model_x", "model_y", "model_z", "image_x", "image_y", "image_z", "triangle",
-              "bary_u", "bary_v", "index"});
+              "bary_u", "bary_v", "index", "weight"});
   for (const auto& p : pairs)
     t.addRow({std::to_string(p.id), p.label, p.slice, formatNumber(p.model[0]), formatNumber(p.model[1]),
               formatNumber(p.model[2]), formatNumber(p.image[0]), formatNumber(p.image[1]), formatNumber(p.image[2]),
-              std::to_string(p.triangle), formatNumber(p.u, 9), formatNumber(p.v, 9), std::to_string(p.index)});
+              std::to_string(p.triangle), formatNumber(p.u, 9), formatNumber(p.v, 9), std::to_string(p.index),
+              formatNumber(p.weight, 4)});
   t.write(path);
 }
 

@@ -276,6 +276,10 @@ std::vector<Case> makeCases()
       }));
   add("contours_directory", ct, "c.csv", [](auto d, auto) { fs::create_directories(d / "c.csv"); });
   add("contours_random_bytes", ct, "c.csv", [](auto d, auto) { randomBytes(d / "c.csv"); });
+  add("contours_weight_negative", ct, "'weight'", contours([](auto& r, int i) {
+        r.push_back(i == 7 ? "-2" : "1");
+        return true;
+      }, "slice,frame,label,index,x,y,z,u,v,weight"));
   add("contours_no_short_axis", ct, "LA01", contours([](auto& r, int) { return r[0].rfind("LA", 0) == 0; }));
 
   // ---- landmark tables (deform --landmarks) ----
@@ -287,9 +291,10 @@ std::vector<Case> makeCases()
   add("landmarks_empty", dl, "l.csv", [](auto d, auto) { write(d / "l.csv", ""); });
   add("landmarks_header_only", dl, "l.csv", landmarks([](auto&, int) { return false; }));
   add("landmarks_missing_column", dl, "'image_z'", landmarks([](auto& r, int) { r.erase(r.begin() + 8); return true; },
-      "id,label,slice,model_x,model_y,model_z,image_x,image_y,triangle,bary_u,bary_v,index"));
+      "id,label,slice,model_x,model_y,model_z,image_x,image_y,triangle,bary_u,bary_v,index,weight"));
   add("landmarks_not_a_number", dl, "l.csv", landmarks([](auto& r, int i) { if (i == 2) r[6] = "x1"; return true; }));
   add("landmarks_nan", dl, "l.csv", landmarks([](auto& r, int i) { if (i == 2) r[7] = "nan"; return true; }));
+  add("landmarks_weight_zero", dl, "'weight'", landmarks([](auto& r, int i) { if (i == 3) r[13] = "0"; return true; }));
   add("landmarks_too_few", dl, "landmark pairs", landmarks([](auto&, int i) { return i < 2; }));
   add("landmarks_triangle_out_of_range", dl, "triangle", landmarks([](auto& r, int i) { if (i == 4) r[9] = "999999"; return true; }));
   add("landmarks_negative_triangle", dl, "triangle", landmarks([](auto& r, int i) { if (i == 4) r[9] = "-5"; return true; }));

@@ -22,7 +22,9 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <tuple>
 
 namespace fs = std::filesystem;
 using namespace tagmesh;
@@ -55,7 +57,46 @@ struct Row {
   double weight = NAN, maxShift = 0;
   /// With --cross-validate: held-out slices' contours to the fit, TPS and the exact fit (mean, p95).
   double cvMean[3] = {NAN, NAN, NAN}, cvP95[3] = {NAN, NAN, NAN};
+  /// The floor no fit can beat: the defected SA points, their true shift taken out, to the true
+  /// contour of their slice (in-plane; mean, p95).
+  double floorMean = NAN, floorP95 = NAN;
 };
+
+double segmentDistance(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+{
+  const Eigen::Vector3d d = b - a;
+  const double t = d.squaredNorm() > 0 ? std::clamp((x - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+  return (a + t * d - x).norm();
+}
+
+/// Mean and p95 distance of the defected SA points (true shift removed) to their true contours.
+std::pair<double, double> noiseFloor(const std::vector<ContourPoint>& truth, const phantom::DefectedContours& d,
+                                     const std::map<std::string, SliceRole>& roles)
+{
+  std::map<std::pair<std::string, std::string>, std::vector<Eigen::Vector3d>> loops;
+  for (const ContourPoint& c : truth)
+    if (c.frame == 0 && roles.at(c.slice) == SliceRole::SA)
+      loops[{c.slice, c.label}].push_back(c.x); // rows of the truth come in contour order
+  std::vector<double> dist;
+  for (const ContourPoint& p : d.points) {
+    const auto it = loops.find({p.slice, p.label});
+    if (it == loops.end() || it->second.size() < 3)
+      continue;
+    const Eigen::Vector3d x = p.x - d.shifts.at(p.slice);
+    const auto& L = it->second;
+    double best = 1e300;
+    for (std::size_t k = 0; k < L.size(); ++k)
+      best = std::min(best, segmentDistance(x, L[k], L[(k + 1) % L.size()]));
+    dist.push_back(best);
+  }
+  if (dist.empty())
+    return {NAN, NAN};
+  double sum = 0;
+  for (double v : dist)
+    sum += v;
+  std::sort(dist.begin(), dist.end());
+  return {sum / dist.size(), dist[static_cast<std::size_t>(0.95 * (dist.size() - 1))]};
+}
 
 const char* const kCvMethods[3] = {"fit", "tps", "exact"};
 
@@ -182,6 +223,7 @@ std::vector<Row> runSubject(const Settings& s, int seed)
   o.maxShiftMm = s.maxShift;
   std::vector<ContourPoint> given;
   double maxShift = 0;
+  std::pair<double, double> floor{NAN, NAN};
   if (s.clean) {
     for (const ContourPoint& c : truth)
       if (c.frame == 0)
@@ -189,6 +231,7 @@ std::vector<Row> runSubject(const Settings& s, int seed)
   } else {
     const phantom::DefectedContours d = phantom::applyContourDefects(truth, 0, roles, o);
     given = d.points;
+    floor = noiseFloor(truth, d, roles);
     CsvTable t({"slice", "shift_x", "shift_y", "shift_z", "shift_mm"});
     for (const auto& [slice, v] : d.shifts) {
       t.addRow({slice, formatNumber(v.x(), 3), formatNumber(v.y(), 3), formatNumber(v.z(), 3), formatNumber(v.norm(), 3)});
@@ -200,6 +243,7 @@ std::vector<Row> runSubject(const Settings& s, int seed)
   for (const Config& c : s.configs) {
     Row r{seed, c.name};
     r.maxShift = maxShift;
+    std::tie(r.floorMean, r.floorP95) = floor;
     std::vector<std::string> fit = {"fit", "--contours", (dir / "contours.csv").string(), "-o", (dir / c.name).string(),
                                     "--no-fem", "--truth", (dir / "study/truth/surface_f00.vtp").string()};
     fit.insert(fit.end(), c.options.begin(), c.options.end());
@@ -246,13 +290,16 @@ int main(int argc, char** argv)
     }
   CsvTable t({"seed", "config", "mean_mm", "hausdorff_mm", "quality_mean", "quality_min", "self_intersecting",
               "tps_mean_mm", "tps_hausdorff_mm", "tps_quality_mean", "tps_quality_min", "tps_self_intersecting",
-              "landmark_weight", "max_shift_mm", "failure"});
+              "landmark_weight", "max_shift_mm", "cv_fit_mean_mm", "cv_fit_p95_mm", "cv_tps_mean_mm", "cv_tps_p95_mm",
+              "floor_mean_mm", "floor_p95_mm", "failure"});
   for (const Row& r : rows)
     t.addRow({std::to_string(r.seed), r.config, formatNumber(r.mean, 4), formatNumber(r.hausdorff, 3),
               formatNumber(r.qMean, 4), formatNumber(r.qMin, 4), std::to_string(r.selfIntersecting),
               formatNumber(r.tpsMean, 4), formatNumber(r.tpsHausdorff, 3), formatNumber(r.tpsQMean, 4),
               formatNumber(r.tpsQMin, 4), std::to_string(r.tpsSelfIntersecting), formatNumber(r.weight, 3),
-              formatNumber(r.maxShift, 2), r.failure});
+              formatNumber(r.maxShift, 2), formatNumber(r.cvMean[0], 4), formatNumber(r.cvP95[0], 3),
+              formatNumber(r.cvMean[1], 4), formatNumber(r.cvP95[1], 3), formatNumber(r.floorMean, 4),
+              formatNumber(r.floorP95, 3), r.failure});
   t.write(s.work / "defects.csv");
   std::printf("\n%-10s %5s %8s %8s %8s %8s %8s %8s %6s\n", "config", "fits", "mean med", "mean max", "haus med",
               "haus max", "q mean", "q min", "SI>0");
@@ -276,20 +323,24 @@ int main(int argc, char** argv)
   summary("tps", true);
   // Leave-one-slice-out, where a configuration asked for it: medians over the subjects.
   for (const Config& c : s.configs) {
-    std::vector<double> mean[3], p95[3];
+    std::vector<double> mean[3], p95[3], floorMean, floorP95;
     for (const Row& r : rows)
-      if (r.config == c.name)
+      if (r.config == c.name) {
         for (int m = 0; m < 3; ++m) {
           mean[m].push_back(r.cvMean[m]);
           p95[m].push_back(r.cvP95[m]);
         }
+        floorMean.push_back(r.floorMean);
+        floorP95.push_back(r.floorP95);
+      }
     if (!std::isfinite(median(mean[0])))
       continue;
     std::printf("\nleave-one-slice-out, %s (median over subjects of mean / p95, mm):", c.name.c_str());
     for (int m = 0; m < 3; ++m)
       std::printf(" %s %.3f / %.2f (worst %.3f / %.2f);", kCvMethods[m], median(mean[m]), median(p95[m]),
                   worst(mean[m], true), worst(p95[m], true));
-    std::printf("\n");
+    std::printf(" the held-out contours themselves (true shifts out) to the true contours %.3f / %.2f (worst %.3f / %.2f)\n",
+                median(floorMean), median(floorP95), worst(floorMean, true), worst(floorP95, true));
   }
   return 0;
 }

@@ -447,6 +447,7 @@ TEST(FitCommand, GuidePointFilesOfTheModellingTools)
   const std::vector<std::pair<GuidePointFiles, std::string>> bad = {
       {writeGuidePoints(dir / "unknown", "1\t2\t3\tSAX_LV_PAPILLARY\t1001\t1.0\t1\n"), "unknown contour type"},
       {writeGuidePoints(dir / "off", "500\t500\t500\tSAX_LV_ENDOCARDIAL\t1003\t1.0\t1\n"), "off image 1003's plane"},
+      {writeGuidePoints(dir / "weight", "1\t2\t3\tSAX_LV_ENDOCARDIAL\t1001\t0\t1\n"), "is not a weight"},
       {writeGuidePoints(dir / "two", "", true), "at least 3"},
       {writeGuidePoints(dir / "info", "", false, true), "is not in"}};
   for (const auto& [files, message] : bad) {
@@ -462,4 +463,51 @@ TEST(FitCommand, GuidePointFilesOfTheModellingTools)
                                        (dir / "x").string());
   EXPECT_EQ(noInfo.exitCode, 2);
   EXPECT_NE(noInfo.err.find("--slice-info"), std::string::npos) << noInfo.err;
+}
+
+TEST(FitCommand, PointWeightsLetADisagreeingSliceGo)
+{
+  // ExampleData's true contours with one mid SA slice moved 6 mm in its plane (a breath-hold
+  // the correction is told not to see): given a weight of 0.05 in the table's weight column,
+  // that slice pulls less, and the fit lies closer to the true surface than with weight 1.
+  const fs::path dir = test::tempDir("fit-point-weights");
+  fs::create_directories(dir);
+  std::vector<ContourPoint> moved;
+  for (const ContourPoint& p : readContours(kData / "study/truth/contours.csv"))
+    if (p.frame == 0)
+      moved.push_back(p);
+  Eigen::MatrixX3d P(0, 3);
+  for (const ContourPoint& p : moved)
+    if (p.slice == "SA04") {
+      P.conservativeResize(P.rows() + 1, 3);
+      P.row(P.rows() - 1) = p.x.transpose();
+    }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(P.rowwise() - P.colwise().mean(), Eigen::ComputeThinV);
+  const Eigen::Vector3d inPlane = 6.0 * svd.matrixV().col(0); // 6 mm along the plane
+  for (ContourPoint& p : moved)
+    if (p.slice == "SA04")
+      p.x += inPlane;
+  writeContours(moved, dir / "equal.csv");
+  for (ContourPoint& p : moved)
+    if (p.slice == "SA04")
+      p.weight = 0.05;
+  writeContours(moved, dir / "weighted.csv");
+  double mean[2] = {0, 0}, hausdorff[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    const fs::path out = dir / (k ? "weighted" : "equal");
+    const auto r = test::runTagmesh("fit --no-fem --no-slice-correction --contours " + (out.string() + ".csv") +
+                                    " --truth " + (kData / "study/truth/surface_f00.vtp").string() + " -o " +
+                                    out.string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto s = readJson(out / "summary.json");
+    mean[k] = s["distance_to_truth_mm"]["mean"];
+    hausdorff[k] = s["distance_to_truth_mm"]["hausdorff"];
+    for (const LandmarkPair& p : readLandmarks(out / "landmarks.csv"))
+      EXPECT_NEAR(p.weight, k && p.slice == "SA04" ? 0.05 : 1.0, 1e-9) << p.slice;
+  }
+  // Measured: 0.227 mm with weight 1, 0.093 with 0.05 (the true contours: 0.075); the
+  // Hausdorff distance (1.87 mm, at the base) is the true contours' own.
+  EXPECT_LT(mean[1], 0.6 * mean[0]) << mean[0] << " " << mean[1];
+  EXPECT_LT(mean[1], 0.15);
+  EXPECT_LT(hausdorff[1], 2.5);
 }

@@ -14,6 +14,7 @@ namespace tagmesh {
 struct EmbeddedLandmarks {
   std::vector<SurfacePoint> model;
   Eigen::MatrixX3d image;
+  Eigen::VectorXd weight; ///< the pairs' weights
   double maxOffset = 0; ///< largest distance between a model_xyz and its embedded point, mm
 };
 

@@ -29,6 +29,10 @@ struct LandmarkOptions {
   /// An apex point of the image (a guide-point file's APEX_POINT): one more landmark, paired
   /// with the model's apex vertex.
   std::optional<Eigen::Vector3d> apexPoint;
+  /// Weight of a landmark at a piece's end next to a gap (times its contour's point weight):
+  /// where the drawing stops, the wall was least visible, and its place on the model is an
+  /// estimate (PieceSamples.h).
+  double gapEndWeight = 0.5;
 };
 
 struct PlaneCorrespondence {
@@ -45,6 +49,8 @@ struct LandmarkSet {
   std::vector<PlaneCorrespondence> planes;
 };
 
+/// Each pair's weight is its contour's point weight where it was sampled (linear between
+/// points), times gapEndWeight at a gap's end.
 /// Throws Error naming the slice when a mapped plane misses the model, when the model's cut
 /// lacks a contour the image has (e.g. no cavity), or for invalid counts.
 LandmarkSet pairLandmarks(const std::vector<SliceContours>& slices, const Eigen::MatrixX3d& V,

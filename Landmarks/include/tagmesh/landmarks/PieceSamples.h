@@ -15,6 +15,7 @@ namespace tagmesh {
 
 struct PairedSamples {
   std::vector<ArcPosition> image, model; ///< sample k of the image matches sample k of the model
+  std::vector<char> atGap;               ///< sample k ends a piece at a gap (its match is the least sure)
 };
 
 /// Samples of the open image curve P (plane normal `imageNormal`) and of the model's curve M,

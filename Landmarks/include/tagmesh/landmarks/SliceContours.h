@@ -21,6 +21,7 @@ struct SliceContours {
   Eigen::Vector3d planePoint = Eigen::Vector3d::Zero(); ///< centroid of the slice's points
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();    ///< unit, sign arbitrary
   Eigen::MatrixX3d endo, epi;                           ///< in index order; empty when absent
+  Eigen::VectorXd endoWeight, epiWeight; ///< each point's weight (ContourPoint::weight), same rows; empty: all 1
   bool closed() const { return role == SliceRole::SA; }
 };
 

@@ -15,6 +15,7 @@ struct ContourPoint {
   int index = 0;       ///< order along the contour
   Eigen::Vector3d x = Eigen::Vector3d::Zero();
   double u = -1, v = -1; ///< pixel coordinates, negative when unknown
+  double weight = 1;     ///< how much the fit trusts this point, relative (column `weight`, optional)
   bool hasPixel() const { return u >= 0 && v >= 0; }
 };
 

@@ -19,6 +19,7 @@ struct LandmarkPair {
   Eigen::Vector3d image = Eigen::Vector3d::Zero();
   int triangle = -1;   ///< model triangle id, -1 when unknown
   double u = 0, v = 0; ///< barycentric coordinates in that triangle
+  double weight = 1;   ///< relative weight in the fit (its contour's point weights, less at a gap's end)
 };
 
 std::vector<LandmarkPair> readLandmarks(const std::filesystem::path& path);
