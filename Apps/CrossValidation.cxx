@@ -60,8 +60,7 @@ nlohmann::json crossValidate(const CrossValidationInput& in, const PreparedModel
     throw Error("fit --cross-validate: " + std::to_string(sa.size()) +
                 " SA slices with contours; leaving one out needs at least 3");
   FitRequest exact = r;
-  exact.fit.lsd.weight = exact.fit.pass2.weight = 100;
-  exact.fit.robustRounds = 0;
+  exact.makeExact();
   std::map<std::string, std::vector<double>> all; // method -> every held-out distance
   nlohmann::json slices = nlohmann::json::array();
   for (std::size_t k = 0; k < sa.size(); ++k) {

@@ -34,9 +34,14 @@ void printFitSummary(const nlohmann::json& s, const std::string& out)
               << " mm; SA-LA crossings to their contours " << formatNumber(c["rms_before_mm"].get<double>(), 2)
               << " -> " << formatNumber(c["rms_after_mm"].get<double>(), 2) << " mm rms\n";
   }
-  if (s["folds"]["attempts"].size() > 1)
+  if (s["folds"]["attempts"].size() > 1) {
+    const auto& last = s["folds"]["attempts"].back();
     std::cout << "  the fit folded at landmark weight " << formatNumber(s["folds"]["attempts"][0]["landmark_weight"].get<double>(), 3)
-              << "; shipped at " << formatNumber(s["landmark_weight"].get<double>(), 3) << " (summary.json: folds)\n";
+              << "; shipped at " << formatNumber(s["landmark_weight"].get<double>(), 3);
+    if (last["landmarks_lowered_near_folds"].get<int>() > 0)
+      std::cout << " with " << last["landmarks_lowered_near_folds"].get<int>() << " landmarks near the folds weighed less";
+    std::cout << " (summary.json: folds)\n";
+  }
   if (s.contains("unsure_slices") && !s["unsure_slices"].empty())
     std::cout << "  unsure slices" << (s["unsure_slices"][0].value("used", true) ? " (fitted anyway): " : " left out: ")
               << unsureSlicesText(s["unsure_slices"]) << "\n";
@@ -126,6 +131,10 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("--lsd-iterations", a->request.fit.lsd.iterations, "LSD rotation re-estimations")
       ->check(CLI::Range(0, 20))
       ->capture_default_str();
+  cmd->add_option("--gap-end-weight", a->request.landmarks.gapEndWeight,
+                  "Weight of the landmarks at a contour piece's end next to a gap, times its point weight")
+      ->check(CLI::Range(0.01, 1.0))
+      ->capture_default_str();
   cmd->add_option("--contour-smoothing", a->request.contourSmoothing,
                   "Drawing noise smoothed out of the contours: Gaussian width along them, mm (0: as given)")
       ->check(CLI::Range(0.0, 20.0))
@@ -197,13 +206,10 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
     r.sliceCorrection = !a->noSliceCorrection;
     if (a->exact) {
       if (cmd->count("--landmark-weight") || cmd->count("--contour-smoothing") || cmd->count("--robust-rounds") ||
-          cmd->count("--huber") || a->noSliceCorrection)
-        throw Error("fit: --exact sets the landmark weight, the robust rounds, the smoothing and the slice "
-                    "correction; give it alone");
-      r.fit.lsd.weight = 100;
-      r.fit.robustRounds = 0;
-      r.contourSmoothing = 0;
-      r.sliceCorrection = false;
+          cmd->count("--huber") || cmd->count("--gap-end-weight") || a->noSliceCorrection)
+        throw Error("fit: --exact sets the landmark weight, the robust rounds, the gap-end weight, the smoothing and "
+                    "the slice correction; give it alone");
+      r.makeExact();
     }
     r.fit.pass2.weight = r.fit.lsd.weight; // pass 2 holds the landmarks as LSD did, with its factorisation
     r.fem = !a->noFem;

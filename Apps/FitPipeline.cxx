@@ -326,7 +326,8 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   summary["folds"]["lsd"] = foldsJson(surfaceFolds(fit.lsd, &fit.aligned));
   for (const FitAttempt& a : checked.attempts)
     summary["folds"]["attempts"].push_back(
-        {{"landmark_weight", a.weight}, {"mean_residual_mm", a.meanResidual}, {"problem", a.problem()}});
+        {{"landmark_weight", a.weight}, {"landmarks_lowered_near_folds", a.lowered},
+         {"mean_residual_mm", a.meanResidual}, {"problem", a.problem()}});
   summary["sliver_relaxation"] = {{"vertices", fit.relaxedVertices}, {"max_move_mm", fit.relaxedMaxMove}};
   summary["robust"] = {{"rounds", r.fit.robustRounds}, {"huber_mm", r.fit.huberMm},
                        {"downweighted_landmarks", fit.downweightedLandmarks}};

@@ -57,7 +57,7 @@ struct FitRequest {
   /// Landmarks held softly by default: LSD and pass 2 weigh each landmark 0.3 against the
   /// shape's 1 per vertex, so that a few millimetres of disagreement between slices (drawing
   /// noise, what the slice correction leaves) bend the surface smoothly instead of into
-  /// bumps at the landmarks (docs/fit.md). exactFit() is the paper's interpolation.
+  /// bumps at the landmarks (docs/fit.md). makeExact() is the paper's interpolation.
   SurfaceFitOptions fit = softLandmarkFit();
   static SurfaceFitOptions softLandmarkFit()
   {
@@ -66,6 +66,16 @@ struct FitRequest {
     o.robustRounds = 2; // and a landmark more than 0.5 mm off weighs as one at 0.5 mm (Huber)
     o.huberMm = 0.5;
     return o;
+  }
+  /// The paper's fit (--exact): landmarks interpolated (weight 100, no robust rounds, a gap's
+  /// ends weighed as the rest), contours as given (no smoothing, no slice correction).
+  void makeExact()
+  {
+    fit.lsd.weight = fit.pass2.weight = 100;
+    fit.robustRounds = 0;
+    landmarks.gapEndWeight = 1;
+    contourSmoothing = 0;
+    sliceCorrection = false;
   }
   /// Keep the fit below the image's base plane (the long-axis contours' ends; only with
   /// long-axis contours, since without them the base is merely the most basal slice).

@@ -3,7 +3,45 @@
 #include "tagmesh/segmentation/CsvTable.h"
 #include "tagmesh/segmentation/Error.h"
 
+#include <algorithm>
+
 namespace tagmesh {
+namespace {
+
+// The landmarks within fo.localRings rings of the unsound triangles' vertices weighed
+// fo.localScale times less; false when none is near.
+bool lowerNearUnsound(const TriangleMesh& mesh, const std::vector<int>& unsound,
+                      const std::vector<SurfacePoint>& landmarks, const FoldFreeOptions& fo, Eigen::VectorXd& weights,
+                      std::vector<char>& lowered)
+{
+  std::vector<char> near(static_cast<std::size_t>(mesh.V.rows()), 0);
+  for (int f : unsound)
+    for (int j = 0; j < 3; ++j)
+      near[static_cast<std::size_t>(mesh.F(f, j))] = 1;
+  for (int ring = 0; ring < fo.localRings; ++ring) {
+    std::vector<char> grown = near;
+    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+      if (near[mesh.F(f, 0)] || near[mesh.F(f, 1)] || near[mesh.F(f, 2)])
+        for (int j = 0; j < 3; ++j)
+          grown[static_cast<std::size_t>(mesh.F(f, j))] = 1;
+    near = std::move(grown);
+  }
+  bool any = false;
+  for (std::size_t i = 0; i < landmarks.size(); ++i) {
+    const SurfacePoint& p = landmarks[i];
+    bool hit = p.triangle < 0 ? near[static_cast<std::size_t>(p.vertex)] != 0 : false;
+    for (int j = 0; p.triangle >= 0 && j < 3; ++j)
+      hit = hit || near[static_cast<std::size_t>(mesh.F(p.triangle, j))];
+    if (hit) {
+      weights[static_cast<Eigen::Index>(i)] *= fo.localScale;
+      lowered[i] = 1;
+      any = true;
+    }
+  }
+  return any;
+}
+
+} // namespace
 
 std::string FitAttempt::problem() const
 {
@@ -20,6 +58,9 @@ FoldFreeFit fitSurfaceFoldFree(const PreparedModel& model, const std::vector<Sur
 {
   if (fo.weightScales.empty())
     throw Error("fit: no landmark weight to try");
+  const Eigen::Index m = imageLandmarks.rows();
+  const Eigen::VectorXd given =
+      options.landmarkWeights.size() == m ? options.landmarkWeights : Eigen::VectorXd::Ones(m);
   FoldFreeFit out;
   std::string tried;
   for (double scale : fo.weightScales) {
@@ -28,20 +69,29 @@ FoldFreeFit fitSurfaceFoldFree(const PreparedModel& model, const std::vector<Sur
     // Pass 2 reuses LSD's factorisation when their weights agree.
     if (options.pass2.weight == options.lsd.weight)
       o.pass2.weight = o.lsd.weight;
-    SurfaceFit fit = fitSurface(model, modelLandmarks, imageLandmarks, o, base, contours);
-    FitAttempt a;
-    a.weight = o.lsd.weight;
-    a.folds = surfaceFolds(fit.fitted, &fit.aligned, fo.floor);
-    const Eigen::VectorXd r = (surfacePointPositions(fit.landmarks, fit.fitted) - imageLandmarks).rowwise().norm();
-    const Eigen::VectorXd& w = options.landmarkWeights;
-    a.meanResidual = w.size() == r.size() ? r.dot(w) / w.sum() : r.mean(); // as the landmarks weigh
-    a.sound = a.folds.sound() && a.meanResidual <= fo.maxMeanResidualMm;
-    out.attempts.push_back(a);
-    if (a.sound) {
-      out.fit = std::move(fit);
-      return out;
+    o.landmarkWeights = given;
+    std::vector<char> lowered(static_cast<std::size_t>(m), 0);
+    for (int round = 0; round <= fo.localRounds; ++round) {
+      SurfaceFit fit = fitSurface(model, modelLandmarks, imageLandmarks, o, base, contours);
+      FitAttempt a;
+      a.weight = o.lsd.weight;
+      a.lowered = static_cast<int>(std::count(lowered.begin(), lowered.end(), 1));
+      a.folds = surfaceFolds(fit.fitted, &fit.aligned, fo.floor);
+      const Eigen::VectorXd r = (surfacePointPositions(fit.landmarks, fit.fitted) - imageLandmarks).rowwise().norm();
+      a.meanResidual = r.dot(o.landmarkWeights) / o.landmarkWeights.sum(); // as the landmarks weigh
+      a.sound = a.folds.sound() && a.meanResidual <= fo.maxMeanResidualMm;
+      out.attempts.push_back(a);
+      if (a.sound) {
+        out.fit = std::move(fit);
+        return out;
+      }
+      tried += (tried.empty() ? "" : "; ") + std::string("weight ") + formatNumber(a.weight, 3) +
+               (a.lowered ? " (" + std::to_string(a.lowered) + " near folds lower)" : "") + ": " + a.problem();
+      // Missing the data is not mended by weighing it less; folds are, near them.
+      if (a.folds.sound() || round == fo.localRounds ||
+          !lowerNearUnsound(fit.fitted, a.folds.unsound, fit.landmarks, fo, o.landmarkWeights, lowered))
+        break;
     }
-    tried += (tried.empty() ? "" : "; ") + std::string("weight ") + formatNumber(a.weight, 3) + ": " + a.problem();
   }
   throw Error("fit: no landmark weight tried gives a fold-free surface that meets the landmarks (" + tried +
               "); check the contours for slices that disagree");

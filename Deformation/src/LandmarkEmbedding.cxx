@@ -19,6 +19,8 @@ EmbeddedLandmarks embedLandmarks(const std::vector<LandmarkPair>& pairs, const T
     out.image.row(k) = pairs[k].image.transpose();
     out.weight[k] = pairs[k].weight;
   }
+  if (n > 0)
+    out.weight /= out.weight.mean(); // a file's unit of weight must not change the balance against the shape
   const std::vector<SurfacePoint> closest = embedOnSurface(modelPts, model);
   for (Eigen::Index k = 0; k < n; ++k) {
     const LandmarkPair& p = pairs[k];

@@ -15,7 +15,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// Row scales of the landmarks' weights (energy weights, scaled to a mean of 1).
+// Row scales of the landmarks' weights: a weight multiplies the landmark weight, as
+// --landmark-weight does (the robust rounds' Huber factors multiply it in turn).
 Eigen::VectorXd landmarkRowScales(const Eigen::VectorXd& w, Eigen::Index count)
 {
   if (w.size() == 0)
@@ -25,7 +26,7 @@ Eigen::VectorXd landmarkRowScales(const Eigen::VectorXd& w, Eigen::Index count)
                 " landmarks");
   if (!w.allFinite() || (w.array() <= 0).any())
     throw Error("surface fit: landmark weights must be positive and finite");
-  return (w / w.mean()).cwiseSqrt();
+  return w;
 }
 
 /// The points `onModel` (on the model's surface, near the triangles of `original`) embedded

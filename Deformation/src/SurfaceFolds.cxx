@@ -26,17 +26,17 @@ Eigen::Vector3d normal(const TriangleMesh& m, Eigen::Index f)
   return (b - a).cross(c - a);
 }
 
-int selfIntersectingTriangles(const TriangleMesh& m)
+std::set<int> selfIntersectingTriangles(const TriangleMesh& m)
 {
   const Mesh cg = cgal::toSurfaceMesh(m, "fold check");
   std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
   CGAL::Polygon_mesh_processing::self_intersections(faces(cg), cg, std::back_inserter(pairs));
-  std::set<Mesh::Face_index> crossing;
+  std::set<int> crossing; // toSurfaceMesh adds the faces in order: face i is triangle i
   for (const auto& [a, b] : pairs) {
-    crossing.insert(a);
-    crossing.insert(b);
+    crossing.insert(static_cast<int>(a.idx()));
+    crossing.insert(static_cast<int>(b.idx()));
   }
-  return static_cast<int>(crossing.size());
+  return crossing;
 }
 
 } // namespace
@@ -64,11 +64,20 @@ SurfaceFolds surfaceFolds(const TriangleMesh& mesh, const TriangleMesh* referenc
     return out;
   const Eigen::VectorXd q = radiusRatios(mesh);
   out.minRadiusRatio = q.minCoeff();
-  out.slivers = static_cast<int>((q.array() < floor).count());
+  std::set<int> unsound = selfIntersectingTriangles(mesh);
+  out.selfIntersecting = static_cast<int>(unsound.size());
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+    if (q[f] < floor) {
+      ++out.slivers;
+      unsound.insert(static_cast<int>(f));
+    }
   if (reference && reference->F.rows() == mesh.F.rows())
     for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
-      out.flipped += normal(mesh, f).dot(normal(*reference, f)) < 0;
-  out.selfIntersecting = selfIntersectingTriangles(mesh);
+      if (normal(mesh, f).dot(normal(*reference, f)) < 0) {
+        ++out.flipped;
+        unsound.insert(static_cast<int>(f));
+      }
+  out.unsound.assign(unsound.begin(), unsound.end());
   return out;
 }
 

@@ -1,4 +1,5 @@
 // The fold check and the sliver relaxation on spheres with known defects.
+#include "tagmesh/deformation/FoldFreeFit.h"
 #include "tagmesh/deformation/MeshConnectivity.h"
 #include "tagmesh/deformation/SliverRelaxation.h"
 #include "tagmesh/deformation/SurfaceFolds.h"
@@ -94,4 +95,47 @@ TEST(SliverRelaxation, NoVertexIsMovedBeyondTheLimit)
   TriangleMesh relaxed = m;
   relaxed.V = out.V;
   EXPECT_GE(radiusRatios(relaxed).minCoeff(), radiusRatios(m).minCoeff());
+}
+
+TEST(FoldFreeFit, LowersTheLandmarksNearAFoldBeforeAllOfThem)
+{
+  // Every 4th vertex of a sphere held where it is, one pulled past its neighbour along the
+  // surface (a landmark the others contradict): interpolated (weight 100), the fit turns
+  // triangles over there. The fit lowers the landmarks near those triangles, keeps the
+  // weight of the rest, and ships a sound surface that still meets them.
+  const TriangleMesh s = test::icosphere(3, 20.0);
+  const auto c = MeshConnectivity::build(s.F, s.V.rows());
+  const int v = 100, a = c->ring[c->ringStart[v]];
+  std::vector<SurfacePoint> landmarks;
+  std::vector<Eigen::Vector3d> targets;
+  for (int i = 0; i < s.V.rows(); i += 4)
+    if (i != v && i != a) {
+      landmarks.push_back(SurfacePoint::atVertex(i));
+      targets.push_back(s.V.row(i).transpose());
+    }
+  landmarks.push_back(SurfacePoint::atVertex(v));
+  targets.push_back((s.V.row(a) + 1.0 * (s.V.row(a) - s.V.row(v))).normalized().transpose() * 20.0);
+  Eigen::MatrixX3d T(static_cast<Eigen::Index>(targets.size()), 3);
+  for (std::size_t k = 0; k < targets.size(); ++k)
+    T.row(static_cast<Eigen::Index>(k)) = targets[k].transpose();
+  SurfaceFitOptions o;
+  o.slide = false;
+  o.relaxSlivers = false;
+  const PreparedModel pm = prepareSurfaceFit(s, o);
+  const SurfaceFit plain = fitSurface(pm, landmarks, T, o);
+  ASSERT_FALSE(surfaceFolds(plain.fitted, &plain.aligned).sound()) << "the case must fold without the remedy";
+  const FoldFreeFit f = fitSurfaceFoldFree(pm, landmarks, T, o, std::nullopt, {});
+  ASSERT_GE(f.attempts.size(), 2u);
+  const FitAttempt& shipped = f.attempts.back();
+  EXPECT_TRUE(shipped.sound) << shipped.problem();
+  EXPECT_EQ(shipped.weight, o.lsd.weight); // the rest kept their weight
+  EXPECT_GT(shipped.lowered, 0);
+  EXPECT_LT(shipped.lowered, 20);
+  // The landmarks far from the fold are met as before.
+  const Eigen::VectorXd r = (surfacePointPositions(f.fit.landmarks, f.fit.fitted) - T).rowwise().norm();
+  double far = 0;
+  for (std::size_t k = 0; k + 1 < landmarks.size(); ++k)
+    if ((targets[k] - s.V.row(v).transpose()).norm() > 15)
+      far = std::max(far, r[static_cast<Eigen::Index>(k)]);
+  EXPECT_LT(far, 0.05);
 }

@@ -505,7 +505,7 @@ TEST(FitCommand, PointWeightsLetADisagreeingSliceGo)
     for (const LandmarkPair& p : readLandmarks(out / "landmarks.csv"))
       EXPECT_NEAR(p.weight, k && p.slice == "SA04" ? 0.05 : 1.0, 1e-9) << p.slice;
   }
-  // Measured: 0.227 mm with weight 1, 0.093 with 0.05 (the true contours: 0.075); the
+  // Measured: 0.227 mm with weight 1, 0.091 with 0.05 (the true contours: 0.075); the
   // Hausdorff distance (1.87 mm, at the base) is the true contours' own.
   EXPECT_LT(mean[1], 0.6 * mean[0]) << mean[0] << " " << mean[1];
   EXPECT_LT(mean[1], 0.15);

@@ -2,10 +2,12 @@
 // The fit with the fold-free guarantee: the paper's framework interpolates every landmark,
 // and inconsistent landmarks (slices shifted by breath-holds, drawing error) make the
 // interpolating surface fold. The fit is checked (SurfaceFolds.h) and, when it folds, run
-// again with the landmarks held more softly against the shape (LSD's and pass 2's weight
-// divided by 10 each time), until it does not. Softer landmarks also let the surface leave
-// its data: an attempt that misses its landmarks by more than maxMeanResidualMm on average
-// is not sound either (a smooth surface in the wrong place is no better than a folded one).
+// again with the landmarks near the unsound triangles weighed less (the offending ones: the
+// rest of the surface keeps to its data), up to localRounds times; if it still folds, with
+// all landmarks held more softly against the shape (LSD's and pass 2's weight times the next
+// of weightScales), and so on. Softer landmarks also let the surface leave its data: an
+// attempt that misses its landmarks by more than maxMeanResidualMm on average (weighted) is
+// not sound either (a smooth surface in the wrong place is no better than a folded one).
 // Each attempt is recorded.
 #include "tagmesh/deformation/SurfaceFit.h"
 #include "tagmesh/deformation/SurfaceFolds.h"
@@ -19,10 +21,14 @@ struct FoldFreeOptions {
   std::vector<double> weightScales = {1.0, 0.3, 0.1}; ///< LSD weight multipliers, tried in order
   double floor = 0.2;                                  ///< radius ratio below which a triangle is a sliver
   double maxMeanResidualMm = 1.0;                      ///< mean landmark residual a sound fit stays within
+  int localRounds = 2;     ///< rounds of lowering the landmarks near unsound triangles, per weight
+  int localRings = 2;      ///< how near: within this many rings of an unsound triangle's vertices
+  double localScale = 0.1; ///< their weight is multiplied by this each round
 };
 
 struct FitAttempt {
   double weight = 0;   ///< LSD and pass-2 landmark weight
+  int lowered = 0;     ///< landmarks weighed less for being near unsound triangles
   SurfaceFolds folds;  ///< of the fitted surface (flips against the aligned model)
   double meanResidual = 0; ///< mm, landmarks to the fitted surface
   bool sound = false;

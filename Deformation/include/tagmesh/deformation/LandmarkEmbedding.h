@@ -14,7 +14,7 @@ namespace tagmesh {
 struct EmbeddedLandmarks {
   std::vector<SurfacePoint> model;
   Eigen::MatrixX3d image;
-  Eigen::VectorXd weight; ///< the pairs' weights
+  Eigen::VectorXd weight; ///< the pairs' weights, scaled to a mean of 1
   double maxOffset = 0; ///< largest distance between a model_xyz and its embedded point, mm
 };
 

@@ -46,9 +46,8 @@ struct SurfaceFitOptions {
   /// surface weigh as one at that distance (0: every landmark its full weight).
   int robustRounds = 0;
   double huberMm = 1.0;
-  /// Each landmark's relative weight in LSD and pass 2 (empty: all 1), scaled to a mean of 1 so
-  /// that the weights' unit does not change the balance against the shape: a weight of 0.25
-  /// pulls with a quarter of the energy (half the row scale). The robust rounds multiply it.
+  /// Each landmark's relative weight in LSD and pass 2 (empty: all 1): it multiplies the
+  /// landmark weight (lsd.weight) of that landmark's row. The robust rounds multiply it.
   Eigen::VectorXd landmarkWeights;
   /// After pass 2, slivers relaxed along the surface (SliverRelaxation.h); false keeps pass 2's mesh.
   bool relaxSlivers = true;

@@ -5,6 +5,7 @@
 #include "tagmesh/deformation/TriangleMesh.h"
 
 #include <string>
+#include <vector>
 
 namespace tagmesh {
 
@@ -14,6 +15,7 @@ struct SurfaceFolds {
   int slivers = 0;          ///< triangles of radius ratio below the floor
   double minRadiusRatio = 1;
   double floor = 0.2;
+  std::vector<int> unsound; ///< ids of the triangles that fail a check, ascending
   bool sound() const { return selfIntersecting == 0 && flipped == 0 && slivers == 0; }
   /// "" when sound, else what is wrong, e.g. "12 self-intersecting triangles, min radius ratio 0.03".
   std::string problem() const;

@@ -30,9 +30,10 @@ struct LandmarkOptions {
   /// with the model's apex vertex.
   std::optional<Eigen::Vector3d> apexPoint;
   /// Weight of a landmark at a piece's end next to a gap (times its contour's point weight):
-  /// where the drawing stops, the wall was least visible, and its place on the model is an
-  /// estimate (PieceSamples.h).
-  double gapEndWeight = 0.5;
+  /// where the drawing stops the wall was least visible, and its place on the model is an
+  /// estimate (PieceSamples.h). 1 by default: on the phantom, whose gap ends are drawn as
+  /// well as the rest, 0.5 took the worst wide-gap subjects 0.06-0.07 mm farther (docs/fit.md).
+  double gapEndWeight = 1.0;
 };
 
 struct PlaneCorrespondence {
