@@ -310,7 +310,8 @@ TEST(FitCommand, UnsureSlicesAreLeftOutOfTheFitAndNamed)
 TEST(FitCommand, CrossValidationLeavesEachShortAxisSliceOut)
 {
   // ExampleData's true contours: every SA slice left out in turn lies close to the fit of the
-  // others (measured 0.065 / 0.21 mm mean / p95; TPS 0.073 / 0.27, exact 0.076 / 0.32).
+  // others (measured 0.065 / 0.21 mm mean / p95; TPS 0.073 / 0.27; exact 0.046 / 0.15: on
+  // contours without noise or shifts, interpolation is what serves best).
   const fs::path out = test::tempDir("fit-cross-validate");
   const std::string contours = (kData / "study/truth/contours.csv").string();
   const auto r = test::runTagmesh("fit --contours " + contours + " --cross-validate --no-fem -o " + out.string());
@@ -327,7 +328,8 @@ TEST(FitCommand, CrossValidationLeavesEachShortAxisSliceOut)
     }
   EXPECT_LE(cv["overall"]["fit"]["mean"].get<double>(), 0.15);
   EXPECT_LE(cv["overall"]["fit"]["p95"].get<double>(), 0.5);
-  EXPECT_LE(cv["overall"]["fit"]["p95"].get<double>(), cv["overall"]["exact"]["p95"].get<double>());
+  EXPECT_LE(cv["overall"]["fit"]["p95"].get<double>(), cv["overall"]["tps"]["p95"].get<double>());
+  EXPECT_LE(cv["overall"]["exact"]["mean"].get<double>(), 0.1);
   EXPECT_NE(readText(out / "report.html").find("id=\"cross-validation\""), std::string::npos);
 
   // Two SA slices cannot lose one: refused in one line, nothing written.
