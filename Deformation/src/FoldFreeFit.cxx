@@ -59,8 +59,10 @@ FoldFreeFit fitSurfaceFoldFree(const PreparedModel& model, const std::vector<Sur
   if (fo.weightScales.empty())
     throw Error("fit: no landmark weight to try");
   const Eigen::Index m = imageLandmarks.rows();
-  const Eigen::VectorXd given =
-      options.landmarkWeights.size() == m ? options.landmarkWeights : Eigen::VectorXd::Ones(m);
+  if (options.landmarkWeights.size() != 0 && options.landmarkWeights.size() != m)
+    throw Error("fit: " + std::to_string(options.landmarkWeights.size()) + " landmark weights for " +
+                std::to_string(m) + " landmarks");
+  const Eigen::VectorXd given = options.landmarkWeights.size() ? options.landmarkWeights : Eigen::VectorXd::Ones(m);
   FoldFreeFit out;
   std::string tried;
   for (double scale : fo.weightScales) {
