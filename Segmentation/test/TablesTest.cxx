@@ -2,6 +2,7 @@
 #include "tagmesh/segmentation/ContourTable.h"
 #include "tagmesh/segmentation/CsvTable.h"
 #include "tagmesh/segmentation/Error.h"
+#include "tagmesh/segmentation/LandmarkTable.h"
 #include "tagmesh/segmentation/MarkerTable.h"
 #include "tagmesh/segmentation/OutputStage.h"
 #include "tagmesh/segmentation/SliceGeometry.h"
@@ -82,6 +83,42 @@ TEST(MarkerTable, RoundTripKeepsEveryField)
   EXPECT_EQ(back[0].kind, "grid");
   EXPECT_LT((back[0].x - m.x).norm(), 1e-4);
   EXPECT_NEAR(back[0].v, 99.25, 1e-9);
+}
+
+TEST(ContourTable, WeightsRoundTripAndOnlyWhenGiven)
+{
+  ContourPoint a, b;
+  a.slice = b.slice = "SA01";
+  a.label = b.label = "endo";
+  b.index = 1;
+  const fs::path plain = temp("contours-plain.csv"), weighted = temp("contours-weighted.csv");
+  writeContours({a, b}, plain);
+  std::ifstream in(plain);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header.find("weight"), std::string::npos); // tables without weights stay as they were
+  b.weight = 0.25;
+  writeContours({a, b}, weighted);
+  const auto back = readContours(weighted);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].weight, 1.0);
+  EXPECT_EQ(back[1].weight, 0.25);
+  EXPECT_EQ(readContours(plain)[1].weight, 1.0);
+  // A weight that is not positive is refused, naming the column.
+  std::ofstream(weighted) << "slice,frame,label,index,x,y,z,weight\nSA01,0,endo,0,1,2,3,-1\n";
+  EXPECT_NE(errorOf([&] { readContours(weighted); }).find("'weight'"), std::string::npos);
+}
+
+TEST(LandmarkTable, WeightsRoundTrip)
+{
+  LandmarkPair p;
+  p.id = 7;
+  p.weight = 0.5;
+  const fs::path f = temp("landmarks-weight.csv");
+  writeLandmarks({p}, f);
+  EXPECT_EQ(readLandmarks(f)[0].weight, 0.5);
+  std::ofstream(f) << "id,model_x,model_y,model_z,image_x,image_y,image_z\n1,0,0,0,1,1,1\n";
+  EXPECT_EQ(readLandmarks(f)[0].weight, 1.0); // tables of other tools: weight 1
 }
 
 TEST(StudyManifest, RoundTripAndFieldErrors)
