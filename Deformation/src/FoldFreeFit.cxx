@@ -10,20 +10,20 @@ namespace {
 
 // The landmarks within fo.localRings rings of the unsound triangles' vertices weighed
 // fo.localScale times less; false when none is near.
-bool lowerNearUnsound(const TriangleMesh& mesh, const std::vector<int>& unsound,
+bool lowerNearUnsound(const MeshConnectivity& c, const std::vector<int>& unsound,
                       const std::vector<SurfacePoint>& landmarks, const FoldFreeOptions& fo, Eigen::VectorXd& weights,
                       std::vector<char>& lowered)
 {
-  std::vector<char> near(static_cast<std::size_t>(mesh.V.rows()), 0);
+  std::vector<char> near(static_cast<std::size_t>(c.vertexCount), 0);
   for (int f : unsound)
     for (int j = 0; j < 3; ++j)
-      near[static_cast<std::size_t>(mesh.F(f, j))] = 1;
+      near[static_cast<std::size_t>(c.F(f, j))] = 1;
   for (int ring = 0; ring < fo.localRings; ++ring) {
     std::vector<char> grown = near;
-    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
-      if (near[mesh.F(f, 0)] || near[mesh.F(f, 1)] || near[mesh.F(f, 2)])
-        for (int j = 0; j < 3; ++j)
-          grown[static_cast<std::size_t>(mesh.F(f, j))] = 1;
+    for (std::size_t v = 0; v < near.size(); ++v)
+      if (near[v])
+        for (int k = c.ringStart[v]; k < c.ringStart[v + 1]; ++k)
+          grown[static_cast<std::size_t>(c.ring[k])] = 1;
     near = std::move(grown);
   }
   bool any = false;
@@ -31,7 +31,7 @@ bool lowerNearUnsound(const TriangleMesh& mesh, const std::vector<int>& unsound,
     const SurfacePoint& p = landmarks[i];
     bool hit = p.triangle < 0 ? near[static_cast<std::size_t>(p.vertex)] != 0 : false;
     for (int j = 0; p.triangle >= 0 && j < 3; ++j)
-      hit = hit || near[static_cast<std::size_t>(mesh.F(p.triangle, j))];
+      hit = hit || near[static_cast<std::size_t>(c.F(p.triangle, j))];
     if (hit) {
       weights[static_cast<Eigen::Index>(i)] *= fo.localScale;
       lowered[i] = 1;
@@ -59,9 +59,7 @@ FoldFreeFit fitSurfaceFoldFree(const PreparedModel& model, const std::vector<Sur
   if (fo.weightScales.empty())
     throw Error("fit: no landmark weight to try");
   const Eigen::Index m = imageLandmarks.rows();
-  if (options.landmarkWeights.size() != 0 && options.landmarkWeights.size() != m)
-    throw Error("fit: " + std::to_string(options.landmarkWeights.size()) + " landmark weights for " +
-                std::to_string(m) + " landmarks");
+  // (fitSurface refuses weights of the wrong count)
   const Eigen::VectorXd given = options.landmarkWeights.size() ? options.landmarkWeights : Eigen::VectorXd::Ones(m);
   FoldFreeFit out;
   std::string tried;
@@ -91,7 +89,7 @@ FoldFreeFit fitSurfaceFoldFree(const PreparedModel& model, const std::vector<Sur
                (a.lowered ? " (" + std::to_string(a.lowered) + " near folds lower)" : "") + ": " + a.problem();
       // Missing the data is not mended by weighing it less; folds are, near them.
       if (a.folds.sound() || round == fo.localRounds ||
-          !lowerNearUnsound(fit.fitted, a.folds.unsound, fit.landmarks, fo, o.landmarkWeights, lowered))
+          !lowerNearUnsound(*model.connectivity, a.folds.unsound, fit.landmarks, fo, o.landmarkWeights, lowered))
         break;
     }
   }

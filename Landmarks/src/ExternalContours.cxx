@@ -82,12 +82,8 @@ std::vector<ContourPoint> readExternalContours(const std::filesystem::path& path
       throw Error(path.string() + ": row " + std::to_string(r + 1) + ", column '" + c.frame + "': frame " +
                   std::to_string(p.frame) + " is negative");
     p.index = hasIndex ? t.smallInteger(r, t.column(c.index)) : static_cast<int>(r);
-    if (hasWeight) {
-      p.weight = t.number(r, t.column(c.weight));
-      if (!(p.weight > 0) || p.weight > 1e3)
-        throw Error(path.string() + ": row " + std::to_string(r + 1) + ", column '" + c.weight + "': " +
-                    formatNumber(p.weight) + " is not a weight (a positive number, at most 1000)");
-    }
+    if (hasWeight)
+      p.weight = t.weight(r, t.column(c.weight));
     out.push_back(p);
   }
   if (out.empty())

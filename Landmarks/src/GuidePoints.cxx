@@ -133,9 +133,7 @@ GuidePoints readGuidePoints(const std::filesystem::path& file, const std::filesy
     const SliceRole role = type.rfind("LAX_", 0) == 0 ? SliceRole::LA : SliceRole::SA;
     const Eigen::Vector3d x(t.number(r, cx), t.number(r, cy), t.number(r, cz));
     const int frame = t.smallInteger(r, ctime);
-    const double w = weighted ? t.number(r, t.column("weight")) : 1.0;
-    if (!(w > 0) || w > 1e3)
-      throw Error(where + ": weight " + formatNumber(w) + " is not a weight (a positive number, at most 1000)");
+    const double w = weighted ? t.weight(r, t.column("weight")) : 1.0;
     if (kind == Kind::Other) {
       ++out.leftOut[type];
       continue;

@@ -34,12 +34,8 @@ std::vector<ContourPoint> readContours(const std::filesystem::path& path)
       p.u = t.number(r, cu);
       p.v = t.number(r, cv);
     }
-    if (weighted) {
-      p.weight = t.number(r, t.column("weight"));
-      if (!(p.weight > 0) || p.weight > 1e3)
-        throw Error(path.string() + ": row " + std::to_string(r + 1) + ", column 'weight': " + formatNumber(p.weight) +
-                    " is not a weight (a positive number, at most 1000)");
-    }
+    if (weighted)
+      p.weight = t.weight(r, t.column("weight"));
     out.push_back(std::move(p));
   }
   return out;

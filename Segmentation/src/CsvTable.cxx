@@ -122,6 +122,14 @@ double CsvTable::number(std::size_t row, std::size_t col) const
   return v;
 }
 
+double CsvTable::weight(std::size_t row, std::size_t col) const
+{
+  const double w = number(row, col);
+  if (!(w > 0) || w > 1e3)
+    throw Error(where(row, col) + ": " + formatNumber(w) + " is not a weight (a positive number, at most 1000)");
+  return w;
+}
+
 long CsvTable::integer(std::size_t row, std::size_t col) const
 {
   const std::string& s = rows_[row][col];

@@ -38,12 +38,8 @@ std::vector<LandmarkPair> readLandmarks(const std::filesystem::path& path)
       p.u = t.number(r, t.column("bary_u"));
       p.v = t.number(r, t.column("bary_v"));
     }
-    if (t.hasColumn("weight")) {
-      p.weight = t.number(r, t.column("weight"));
-      if (!(p.weight > 0) || p.weight > 1e3)
-        throw Error(path.string() + ": row " + std::to_string(r + 1) + ", column 'weight': " + formatNumber(p.weight) +
-                    " is not a weight (a positive number, at most 1000)");
-    }
+    if (t.hasColumn("weight"))
+      p.weight = t.weight(r, t.column("weight"));
     out.push_back(p);
   }
   if (out.empty())

@@ -30,6 +30,9 @@ public:
   long integer(std::size_t row, std::size_t col) const;
   /// An integer that fits an int (frames, indices): larger values are refused, not wrapped.
   int smallInteger(std::size_t row, std::size_t col) const;
+  /// A point's or landmark's weight: a positive number, at most 1000; throws Error naming
+  /// file, line and column otherwise.
+  double weight(std::size_t row, std::size_t col) const;
 
   void addRow(std::vector<std::string> row);
   const std::string& source() const { return source_; }
