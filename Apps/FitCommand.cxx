@@ -34,6 +34,14 @@ void printFitSummary(const nlohmann::json& s, const std::string& out)
               << " mm; SA-LA crossings to their contours " << formatNumber(c["rms_before_mm"].get<double>(), 2)
               << " -> " << formatNumber(c["rms_after_mm"].get<double>(), 2) << " mm rms\n";
   }
+  if (s.contains("stack_placement")) {
+    const auto& p = s["stack_placement"];
+    std::cout << "  no long-axis contours: the model's radius profile puts the base "
+              << formatNumber(p["base_depth_mm"].get<double>(), 1) << " mm above the basal slice and the apex "
+              << formatNumber(p["length_mm"].get<double>(), 1) << " mm below the base (radii to the "
+              << p["fitted"].get<std::string>() << "cardia " << formatNumber(p["radius_rms_mm"].get<double>(), 2)
+              << " mm rms)\n";
+  }
   if (s["folds"]["attempts"].size() > 1) {
     const auto& last = s["folds"]["attempts"].back();
     std::cout << "  the fit folded at landmark weight " << formatNumber(s["folds"]["attempts"][0]["landmark_weight"].get<double>(), 3)

@@ -313,6 +313,12 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
     if (pc.movedInsideBase)
       summary["slices_paired_inside_model_base"].push_back(
           {{"slice", pc.slice}, {"relative_position", pc.relativePosition}});
+  if (lm.stackPlacement)
+    summary["stack_placement"] = {{"base_depth_mm", lm.stackPlacement->baseDepth},
+                                  {"length_mm", lm.stackPlacement->length},
+                                  {"radius_rms_mm", lm.stackPlacement->radiusRms},
+                                  {"contours", lm.stackPlacement->slices},
+                                  {"fitted", lm.stackPlacement->epicardium ? "epi" : "endo"}};
   summary["landmarks_left_out"] = sf.leftOut;
   writeLandmarks(lm.pairs, stage.path("landmarks.csv"));
   writeLandmarkPointSets(lm.pairs, stage.path("landmarks_image.vtp"), stage.path("landmarks_model.vtp"));

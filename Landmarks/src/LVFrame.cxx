@@ -108,10 +108,13 @@ LVFrame imageLVFrame(const std::vector<SliceContours>& slices, const std::option
         tips.push_back(std::abs(lo - endLevel) > std::abs(hi - endLevel) ? lo : hi);
       }
     }
+  // Without LA curves anatomy decides whenever the axis runs within 60 degrees of the usual
+  // apex direction (as the segmentation's LV axis does): a stack covering the basal half
+  // has its largest cavity mid-stack, and the area cue turned such studies upside down.
   double sign = 1;
   if (!tips.empty())
     sign = median(ends) > median(tips) ? 1 : -1;
-  else if (centres.size() >= 3) {
+  else if (centres.size() >= 3 && std::abs(axis.dot(kAnatomicalApexToBase)) < 0.5) {
     double corr = 0;
     for (std::size_t i = 0; i < centres.size(); ++i)
       corr += (centres[i] - mean).dot(axis) * (areas[i] - median(areas));

@@ -3,6 +3,7 @@
 #include "tagmesh/landmarks/CorrespondingSamples.h"
 #include "tagmesh/landmarks/PieceSamples.h"
 #include "tagmesh/landmarks/PlaneCut.h"
+#include "tagmesh/landmarks/StackPlacement.h"
 #include "tagmesh/segmentation/Error.h"
 
 #include <algorithm>
@@ -89,6 +90,16 @@ LandmarkSet pairLandmarks(const std::vector<SliceContours>& slices, const Eigen:
   LandmarkSet out;
   out.imageFrame = imageLVFrame(slices, o.imageReference);
   out.modelFrame = modelLVFrame(V, F, o.modelReference);
+  // Only LA contours place the base; without them the model's radius profile places the stack.
+  const bool hasLongAxis = std::any_of(slices.begin(), slices.end(),
+                                       [](const SliceContours& s) { return s.role == SliceRole::LA; });
+  if (!hasLongAxis && out.imageFrame.lengthKnown) {
+    out.stackPlacement = placeShortAxisStack(slices, out.imageFrame, V, F, out.modelFrame, o.baseInset);
+    if (out.stackPlacement) {
+      out.imageFrame.base += out.stackPlacement->baseDepth * out.imageFrame.axis;
+      out.imageFrame.length = out.stackPlacement->length;
+    }
+  }
   const LVFrame& im = out.imageFrame;
   const LVFrame& mo = out.modelFrame;
   // Image lengths map to model lengths by the base-apex ratio (isotropic, as the global step).
@@ -119,9 +130,6 @@ LandmarkSet pairLandmarks(const std::vector<SliceContours>& slices, const Eigen:
     out.pairs.push_back(p);
   };
 
-  // Only LA contours place the base: without them the most basal SA slice is the base itself.
-  const bool hasLongAxis = std::any_of(slices.begin(), slices.end(),
-                                       [](const SliceContours& s) { return s.role == SliceRole::LA; });
   for (const SliceContours& s : slices) {
     PlaneCorrespondence pc;
     pc.slice = s.slice;

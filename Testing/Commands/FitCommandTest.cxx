@@ -513,3 +513,36 @@ TEST(FitCommand, PointWeightsLetADisagreeingSliceGo)
   EXPECT_LT(mean[1], 0.15);
   EXPECT_LT(hausdorff[1], 2.5);
 }
+
+TEST(FitCommand, AShortAxisStackAloneIsPlacedByTheModelsRadiusProfile)
+{
+  // ExampleData's true end-diastolic SA contours without the LA views: all seven slices, and
+  // the four basal ones (their largest cavity is mid-stack, which once turned the LV upside
+  // down: 11.8 mm from the truth). The basal slice lies 8.0 mm below the true base; taking it
+  // for the base fitted the whole stack 1.9 mm from the truth.
+  const std::string header = "slice,frame,label,index,x,y,z,u,v\n";
+  std::ifstream in(kData / "study/truth/contours.csv");
+  std::string line, all = header, basal = header;
+  std::getline(in, line);
+  while (std::getline(in, line))
+    if (line.rfind("SA", 0) == 0 && line.find(",0,") == 4) {
+      all += line + "\n";
+      if (line[3] <= '4')
+        basal += line + "\n";
+    }
+  for (const auto& [name, text] : {std::pair{"all", all}, std::pair{"basal", basal}}) {
+    SCOPED_TRACE(name);
+    const fs::path dir = test::tempDir(std::string("fit-sa-only-") + name);
+    fs::create_directories(dir);
+    std::ofstream(dir / "contours.csv") << text;
+    const auto r = test::runTagmesh("fit --contours " + (dir / "contours.csv").string() + " --truth " +
+                                    (kData / "study/truth/surface_f00.vtp").string() + " --no-fem -o " +
+                                    (dir / "out").string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto s = readJson(dir / "out/summary.json");
+    EXPECT_NEAR(s["stack_placement"]["base_depth_mm"].get<double>(), 8.0, 2.0);
+    EXPECT_LE(s["distance_to_truth_mm"]["mean"].get<double>(), 0.3); // measured 0.103 and 0.141
+    EXPECT_LE(s["distance_to_truth_mm"]["hausdorff"].get<double>(), 3.0);
+    EXPECT_EQ(s["folds"]["fitted"]["self_intersecting_triangles"], 0);
+  }
+}

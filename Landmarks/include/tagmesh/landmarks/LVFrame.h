@@ -34,8 +34,8 @@ Eigen::Vector3d perpendicularReference(const Eigen::Vector3d& axis, const Eigen:
 
 /// Frame of the image contours of one frame. Axis: line through the short-axis contour
 /// centres (one slice: its normal), apex where the long-axis epicardium reaches farthest, or,
-/// without long-axis contours, where the cavity shrinks (one slice: the usual anatomical
-/// orientation, apex anterior-inferior-left in LPS). Base: the long-axis curve ends, else the
+/// without long-axis contours, the usual anatomical orientation (apex anterior-inferior-left
+/// in LPS) when the axis runs within 60 degrees of it, else where the cavity shrinks. Base: the long-axis curve ends, else the
 /// most basal short-axis slice. Apex: the long-axis epicardium's tip, else one slice gap
 /// beyond the most apical short-axis slice. Reference: `reference` (patient direction) or
 /// patient +x (left), projected perpendicular to the axis.

@@ -6,6 +6,7 @@
 // image landmark i. Each model landmark is embedded in the model (triangle + barycentric).
 #include "tagmesh/landmarks/LVFrame.h"
 #include "tagmesh/landmarks/SliceContours.h"
+#include "tagmesh/landmarks/StackPlacement.h"
 #include "tagmesh/segmentation/LandmarkTable.h"
 
 #include <optional>
@@ -22,9 +23,8 @@ struct LandmarkOptions {
   std::optional<Eigen::Vector3d> modelReference; ///< the same anatomical direction in the model frame
   /// An SA plane that maps beyond the model's base (the image's base, from the LA contours'
   /// ends, lies below a basal slice that still shows myocardium) is paired with the model's
-  /// cut this far inside it (fraction of base to apex) instead of missing the model. Only with
-  /// LA contours: without them the most basal SA slice is the image's base (a study whose
-  /// SA-only fit mapped that slice inside the model came out 5-12 mm from the truth).
+  /// cut this far inside it (fraction of base to apex) instead of missing the model. Without
+  /// LA contours, the least depth of the most basal slice below the base (StackPlacement.h).
   double baseInset = 0.05;
   /// An apex point of the image (a guide-point file's APEX_POINT): one more landmark, paired
   /// with the model's apex vertex.
@@ -48,6 +48,9 @@ struct LandmarkSet {
   std::vector<LandmarkPair> pairs;
   LVFrame imageFrame, modelFrame;
   std::vector<PlaneCorrespondence> planes;
+  /// Without LA contours, from 3 SA slices on: where the model's radius profile puts the
+  /// stack (imageFrame's base and length are then these).
+  std::optional<StackPlacement> stackPlacement;
 };
 
 /// Each pair's weight is its contour's point weight where it was sampled (linear between
