@@ -528,6 +528,8 @@ std::vector<Case> makeCases()
   add("fit_two_sa_points", "fit --contours {fx}/seg/contours.csv -o {out} --sa-points 2", "--sa-points");
   add("fit_model_missing", "fit --contours {fx}/seg/contours.csv --model {case}/none.vtp -o {out}", "none.vtp");
   add("fit_no_input", "fit -o {out}", "study");
+  add("fit_two_slices", "fit --contours {case}/c.csv -o {out} --no-fem", "at least 3",
+      contours([](auto& r, int) { return r[0] == "SA01" || r[0] == "SA02"; }));
   add("segment_seed_wrong_count", "segment {fx}/study -o {out} --seed 1 2", "--seed");
   add("segment_seed_off_the_images", "segment {fx}/study -o {out} --seed 9999 9999 9999", "seed");
   add("segment_init_contours_missing", "segment {fx}/study -o {out} --init-contours {case}/none.csv", "none.csv");
