@@ -36,20 +36,6 @@
 namespace tagmesh::app {
 namespace {
 
-/// One or two planes cannot place a ventricle in 3D: along the axis and round it the fit would
-/// be the model's guess (one SA slice alone was fitted 12.9 mm from the truth).
-void requireThreeSlices(const std::vector<SliceContours>& slices, int frame)
-{
-  if (slices.size() >= 3)
-    return;
-  std::string names;
-  for (const SliceContours& s : slices)
-    names += (names.empty() ? "" : ", ") + s.slice;
-  throw Error("fit: " + std::to_string(slices.size()) + " slice" + (slices.size() == 1 ? "" : "s") +
-              " with contours at frame " + std::to_string(frame) + " (" + names +
-              "); a fit needs at least 3 (short- or long-axis) to place the LV in 3D");
-}
-
 /// Takes the unsure slices' contours and markers out of the fit (marking each "used": false);
 /// refuses when no contour is left.
 void leaveOutUnsureSlices(nlohmann::json& unsure, std::vector<ContourPoint>& contours, std::vector<MarkerPoint>& markers)
@@ -306,7 +292,6 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   report(0.7, "landmarks");
   t = std::chrono::steady_clock::now();
   const std::vector<SliceContours> given = groupSliceContours(contours, frame, request.columns.roles);
-  requireThreeSlices(given, frame);
   std::vector<SliceContours> slices = given, reference = given;
   for (SliceContours& s : slices)
     for (Eigen::MatrixX3d* c : {&s.endo, &s.epi})

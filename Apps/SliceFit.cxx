@@ -76,6 +76,15 @@ nlohmann::json leaveOutContradictions(LandmarkSet& lm, double edge)
 
 SliceFit fitSlices(const std::vector<SliceContours>& slices, const PreparedModel& prepared, const FitRequest& r)
 {
+  // One or two planes cannot place a ventricle in 3D: along the axis and round it the fit
+  // would be the model's guess (one SA slice alone was fitted 12.9 mm from the truth).
+  if (slices.size() < 3) {
+    std::string names;
+    for (const SliceContours& s : slices)
+      names += (names.empty() ? "" : ", ") + s.slice;
+    throw Error("fit: " + std::to_string(slices.size()) + " slice" + (slices.size() == 1 ? "" : "s") +
+                " with contours (" + names + "); a fit needs at least 3 (short- or long-axis) to place the LV in 3D");
+  }
   const auto t = std::chrono::steady_clock::now();
   const TriangleMesh& model = prepared.model;
   SliceFit out;

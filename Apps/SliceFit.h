@@ -26,7 +26,8 @@ struct SliceFit {
   double secondsLandmarks = 0;
 };
 
-/// Throws Error (one line) when the landmarks cannot be paired or no fold-free fit exists.
+/// Throws Error (one line) for fewer than 3 slices, when the landmarks cannot be paired or no
+/// fold-free fit exists.
 SliceFit fitSlices(const std::vector<SliceContours>& slices, const PreparedModel& prepared, const FitRequest& r);
 
 /// The thin-plate spline of `input` (the model as given) through the fit's landmark pairs
