@@ -30,8 +30,11 @@ void printFitSummary(const nlohmann::json& s, const std::string& out)
             << formatNumber(s["tps"]["contour_distance_mm"]["mean"].get<double>(), 3) << " mm)\n";
   if (s.contains("slice_correction")) {
     const auto& c = s["slice_correction"];
-    std::cout << "  slice shifts (breath-hold correction): largest " << formatNumber(c["largest_shift_mm"].get<double>(), 2)
-              << " mm; SA-LA crossings to their contours " << formatNumber(c["rms_before_mm"].get<double>(), 2)
+    const bool line = c["method"] == "centre line";
+    std::cout << "  slice shifts (breath-hold correction" << (line ? " onto the SA centres' line" : "") << "): largest "
+              << formatNumber(c["largest_shift_mm"].get<double>(), 2) << " mm; "
+              << (line ? "centres to the line " : "SA-LA crossings to their contours ")
+              << formatNumber(c["rms_before_mm"].get<double>(), 2)
               << " -> " << formatNumber(c["rms_after_mm"].get<double>(), 2) << " mm rms\n";
   }
   if (s.contains("stack_placement")) {

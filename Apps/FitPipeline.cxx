@@ -77,7 +77,7 @@ nlohmann::json sliceCorrectionJson(const SliceAlignment& a)
                       {"length_mm", s.shift.norm()}, {"crossings", s.crossings}});
     largest = std::max(largest, s.shift.norm());
   }
-  nlohmann::json j = {{"crossings", a.crossings}, {"rms_before_mm", a.rmsBefore}, {"rms_after_mm", a.rmsAfter},
+  nlohmann::json j = {{"method", a.method}, {"crossings", a.crossings}, {"rms_before_mm", a.rmsBefore}, {"rms_after_mm", a.rmsAfter},
                       {"largest_shift_mm", largest}, {"slices", shifts}};
   if (!a.skipped.empty())
     j["skipped"] = a.skipped;
@@ -297,7 +297,9 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
     for (Eigen::MatrixX3d* c : {&s.endo, &s.epi})
       *c = smoothContour(*c, s.closed(), r.contourSmoothing);
   if (r.sliceCorrection) {
-    const SliceAlignment a = estimateSliceShifts(slices, r.alignment);
+    const bool longAxis = std::any_of(slices.begin(), slices.end(),
+                                      [](const SliceContours& s) { return s.role == SliceRole::LA; });
+    const SliceAlignment a = longAxis ? estimateSliceShifts(slices, r.alignment) : shiftsToCentreLine(slices);
     slices = shiftSlices(slices, a);
     reference = shiftSlices(given, a);
     summary["slice_correction"] = sliceCorrectionJson(a);

@@ -112,7 +112,10 @@ void writeHtmlReport(const ReportContent& c, const std::filesystem::path& html)
   }
   if (s.contains("slice_correction")) {
     const auto& c = s["slice_correction"];
-    h << row("slice shifts (breath-hold correction): largest; SA-LA crossings rms before / after (mm)",
+    h << row(c.value("method", "crossings") == "centre line"
+                 ? "slice shifts (breath-hold correction onto the SA centres' line): largest; centres to the line "
+                   "rms before / after (mm)"
+                 : "slice shifts (breath-hold correction): largest; SA-LA crossings rms before / after (mm)",
              number(c["largest_shift_mm"], 2) + "; " + number(c["rms_before_mm"], 2) + " / " +
                  number(c["rms_after_mm"], 2));
   }

@@ -4,7 +4,7 @@
 #  1. the unit and integration suite under an X server, every sanitizer finding fatal, leak
 #     checking on. Mesa's GL driver is preloaded so that it stays resident: VTK's off-screen
 #     rendering loads and unloads it, and LeakSanitizer cannot attribute (or suppress) what an
-#     unloaded library still held. Fourteen long tests are left out of this pass: each repeats, at a
+#     unloaded library still held. Fifteen long tests are left out of this pass: each repeats, at a
 #     size ASan makes take minutes, code paths other tests run, or (the install check) builds
 #     a downstream project that sanitizers add nothing to (docs/reliability.md).
 #  2. the fuzz targets (ctest label `fuzz`), a fixed number of runs from fixed seeds each.
@@ -31,7 +31,8 @@ long+='|SegmentCommand\.AnApicalWallIsNotTheTailOfTheCavityEdge|SegmentCommand\.
 long+='|SegmentCommand\.ExpertContoursAreKeptAtTheirFrameAndCarriedToEndSystole|SegmentCommand\.ExpertLongAxisAndApicalEpicardiumOnlyContoursAreKept'
 long+='|SegmentCommand\.SlicesOnTheWrongStructureAreNamedUnsure|FitCommand\.UnsureSlicesAreLeftOutOfTheFitAndNamed'
 long+='|SegmentationAccuracy\.PhantomStudyMeetsTheAcceptanceBounds|Install\.DownstreamFindPackage'
-long+='|ContourDefects\.TheFitCorrectsTheShiftsAndBeatsTheBaselines|ContourDefects\.LongAxisPiecesArePairedPieceByPiece)$'
+long+='|ContourDefects\.TheFitCorrectsTheShiftsAndBeatsTheBaselines|ContourDefects\.LongAxisPiecesArePairedPieceByPiece'
+long+='|FitCommand\.AShortAxisStackAloneIsShiftedOntoItsCentreLine)$'
 cd build-asan
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 LD_PRELOAD="$gl_driver" ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 \

@@ -1,5 +1,6 @@
 // Breath-hold shifts recovered from the SA-LA crossings of an analytic LV (two nested half
 // ellipsoids), contour smoothing against circles, and LA rows that start anywhere.
+#include "tagmesh/landmarks/CentreLineAlignment.h"
 #include "tagmesh/landmarks/ContourSmoothing.h"
 #include "tagmesh/landmarks/SliceAlignment.h"
 
@@ -203,4 +204,52 @@ TEST(SliceContours, LongAxisRowsThatStartAnywhereAreOpenedAtTheBase)
   ASSERT_EQ(s.size(), 1u);
   EXPECT_LT((s[0].endo - endo).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT((s[0].epi - epi).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+namespace {
+
+void moveSlice(SliceContours& s, const Eigen::Vector3d& v)
+{
+  s.endo.rowwise() += v.transpose();
+  s.epi.rowwise() += v.transpose();
+  s.planePoint += v;
+}
+
+} // namespace
+
+TEST(CentreLineAlignment, ATiltedStraightStackNeedsNoShiftAndShiftedSlicesComeBack)
+{
+  // The centres on a line tilted against the SA normal: nothing to correct.
+  std::vector<SliceContours> stack = analyticLV(0);
+  for (SliceContours& s : stack)
+    moveSlice(s, Eigen::Vector3d(0.3 * s.planePoint.z(), -0.2 * s.planePoint.z(), 0));
+  const SliceAlignment still = shiftsToCentreLine(stack);
+  EXPECT_TRUE(still.skipped.empty());
+  for (const SliceShift& sh : still.shifts)
+    EXPECT_LT(sh.shift.norm(), 1e-9) << sh.slice;
+  // Breath-hold shifts of 1.5-3 mm with no mean and no trend along the stack (what a line
+  // through the centres cannot tell from a tilt) come back; one of 4 mm beside small ones
+  // too, as the line's Huber weights let it go.
+  const std::vector<Eigen::Vector3d> shifts = {{2, -1, 0}, {-1, 1.5, 0}, {-2, 0, 0}, {-1, -2, 0}, {2, 1.5, 0}};
+  for (int trial = 0; trial < 2; ++trial) {
+    std::vector<SliceContours> moved = stack;
+    std::vector<Eigen::Vector3d> v = shifts;
+    if (trial == 1)
+      v = {{0.2, 0, 0}, {-0.1, 0.2, 0}, {4, 0, 0}, {-0.2, -0.1, 0}, {0.1, -0.1, 0}};
+    for (std::size_t k = 0; k < v.size(); ++k)
+      moveSlice(moved[k], v[k]);
+    const SliceAlignment a = shiftsToCentreLine(moved);
+    EXPECT_GT(a.rmsBefore, 0.5);
+    EXPECT_LT(a.rmsAfter, 1e-9);
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      // The shift found against the true one (measured 0.15-0.33 mm: the line absorbs a little).
+      EXPECT_LT((a.shifts[k].shift + v[k]).norm(), 0.4) << trial << " " << a.shifts[k].slice;
+    }
+    if (trial == 1)
+      EXPECT_LT((a.shifts[2].shift + v[2]).norm(), 0.3); // measured 0.25
+  }
+  // Fewer than 4 SA slices: nothing estimated, and why.
+  const std::vector<SliceContours> three(stack.begin(), stack.begin() + 3);
+  const SliceAlignment none = shiftsToCentreLine(three);
+  EXPECT_NE(none.skipped.find("3 SA slices"), std::string::npos) << none.skipped;
 }

@@ -546,3 +546,45 @@ TEST(FitCommand, AShortAxisStackAloneIsPlacedByTheModelsRadiusProfile)
     EXPECT_EQ(s["folds"]["fitted"]["self_intersecting_triangles"], 0);
   }
 }
+
+TEST(FitCommand, AShortAxisStackAloneIsShiftedOntoItsCentreLine)
+{
+  // Breath-hold shifts of up to 5 mm and no LA view to cross the SA planes: the slices are
+  // moved onto the straight line through their centres. Measured: the shifts' error 1.76 ->
+  // 0.91 and 2.75 -> 0.72 mm, the fit 0.698 -> 0.618 mm, and 1.026 mm where the uncorrected
+  // stack is refused as folding.
+  for (const int seed : {41, 42}) {
+    SCOPED_TRACE(seed);
+    const fs::path dir = test::tempDir("fit-sa-only-shifted-" + std::to_string(seed));
+    const auto p = test::runTagmesh("phantom --seed " + std::to_string(seed) +
+                                    " --la-slices 0 --sa-slices 7 --frames 2 --misregistration 5 -o " +
+                                    (dir / "study").string());
+    ASSERT_EQ(p.exitCode, 0) << p.err;
+    const std::string fit = "fit --no-fem --contours " + (dir / "study/truth/contours.csv").string() + " --truth " +
+                            (dir / "study/truth/surface_f00.vtp").string() + " -o ";
+    const auto r = test::runTagmesh(fit + (dir / "corrected").string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto s = readJson(dir / "corrected/summary.json");
+    EXPECT_EQ(s["slice_correction"]["method"], "centre line");
+    // Against the recorded shifts, less their mean (the heart's common position).
+    const auto truth = readJson(dir / "study/truth/subject.json")["slice_shifts_mm"];
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& [slice, v] : truth.items())
+      mean += Eigen::Vector3d(v[0], v[1], v[2]) / static_cast<double>(truth.size());
+    double error = 0, size = 0;
+    for (const auto& e : s["slice_correction"]["slices"]) {
+      const auto& v = truth[e["slice"].get<std::string>()];
+      const Eigen::Vector3d t = Eigen::Vector3d(v[0], v[1], v[2]) - mean;
+      error += (Eigen::Vector3d(e["shift_mm"][0], e["shift_mm"][1], e["shift_mm"][2]) + t).norm();
+      size += t.norm();
+    }
+    EXPECT_LT(error, 0.6 * size);
+    const double mean_mm = s["distance_to_truth_mm"]["mean"].get<double>();
+    EXPECT_LE(mean_mm, 1.2);
+    const auto rn = test::runTagmesh(fit + (dir / "uncorrected").string() + " --no-slice-correction");
+    if (rn.exitCode == 0)
+      EXPECT_LT(mean_mm, readJson(dir / "uncorrected/summary.json")["distance_to_truth_mm"]["mean"].get<double>());
+    else
+      EXPECT_EQ(rn.exitCode, 2) << rn.err;
+  }
+}

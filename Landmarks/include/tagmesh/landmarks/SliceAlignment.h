@@ -37,6 +37,7 @@ struct SliceAlignment {
   int crossings = 0;                ///< SA-LA crossings used
   double rmsBefore = 0, rmsAfter = 0; ///< mm, distance of the crossings to their contours
   std::string skipped;              ///< why no shift was estimated ("" when they were)
+  std::string method = "crossings"; ///< or "centre line" (CentreLineAlignment.h)
 };
 
 /// The shifts of `slices`; all zero, with `skipped` saying why, when fewer than
