@@ -18,6 +18,7 @@
 #include "tagmesh/deformation/ThinPlateSpline.h"
 #include "tagmesh/deformation/TriangleQuality.h"
 #include "tagmesh/deformation/ValenceThreeRemoval.h"
+#include "tagmesh/landmarks/CentreLineAlignment.h"
 #include "tagmesh/landmarks/ContourSmoothing.h"
 #include "tagmesh/landmarks/LandmarkPointSets.h"
 #include "tagmesh/landmarks/LVFrame.h"
@@ -297,9 +298,7 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
     for (Eigen::MatrixX3d* c : {&s.endo, &s.epi})
       *c = smoothContour(*c, s.closed(), r.contourSmoothing);
   if (r.sliceCorrection) {
-    const bool longAxis = std::any_of(slices.begin(), slices.end(),
-                                      [](const SliceContours& s) { return s.role == SliceRole::LA; });
-    const SliceAlignment a = longAxis ? estimateSliceShifts(slices, r.alignment) : shiftsToCentreLine(slices);
+    const SliceAlignment a = hasLongAxis(slices) ? estimateSliceShifts(slices, r.alignment) : shiftsToCentreLine(slices);
     slices = shiftSlices(slices, a);
     reference = shiftSlices(given, a);
     summary["slice_correction"] = sliceCorrectionJson(a);

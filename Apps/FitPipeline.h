@@ -10,7 +10,6 @@
 #include "tagmesh/landmarks/ExternalContours.h"
 #include "tagmesh/landmarks/GuidePoints.h"
 #include "tagmesh/landmarks/LandmarkPairing.h"
-#include "tagmesh/landmarks/CentreLineAlignment.h"
 #include "tagmesh/landmarks/SliceAlignment.h"
 #include "tagmesh/segmentation/OutputStage.h"
 #include "tagmesh/segmentation/SegmentStudy.h"

@@ -91,9 +91,8 @@ LandmarkSet pairLandmarks(const std::vector<SliceContours>& slices, const Eigen:
   out.imageFrame = imageLVFrame(slices, o.imageReference);
   out.modelFrame = modelLVFrame(V, F, o.modelReference);
   // Only LA contours place the base; without them the model's radius profile places the stack.
-  const bool hasLongAxis = std::any_of(slices.begin(), slices.end(),
-                                       [](const SliceContours& s) { return s.role == SliceRole::LA; });
-  if (!hasLongAxis && out.imageFrame.lengthKnown) {
+  const bool longAxis = hasLongAxis(slices);
+  if (!longAxis && out.imageFrame.lengthKnown) {
     out.stackPlacement = placeShortAxisStack(slices, out.imageFrame, V, F, out.modelFrame, o.baseInset);
     if (out.stackPlacement) {
       out.imageFrame.base += out.stackPlacement->baseDepth * out.imageFrame.axis;
@@ -146,7 +145,7 @@ LandmarkSet pairLandmarks(const std::vector<SliceContours>& slices, const Eigen:
     if (!im.lengthKnown) // one slice, no long axis: mid-ventricular
       local.z() = -0.5 * mo.length / scale;
     pc.relativePosition = im.length > 0 ? -local.z() / im.length : 0.5;
-    if (s.role == SliceRole::SA && hasLongAxis && im.length > 0 && pc.relativePosition < o.baseInset) {
+    if (s.role == SliceRole::SA && longAxis && im.length > 0 && pc.relativePosition < o.baseInset) {
       local.z() = -o.baseInset * im.length;
       pc.movedInsideBase = true;
     }

@@ -153,4 +153,9 @@ std::vector<SliceContours> groupSliceContours(const std::vector<ContourPoint>& p
   return out;
 }
 
+bool hasLongAxis(const std::vector<SliceContours>& slices)
+{
+  return std::any_of(slices.begin(), slices.end(), [](const SliceContours& s) { return s.role == SliceRole::LA; });
+}
+
 } // namespace tagmesh

@@ -25,6 +25,9 @@ struct SliceContours {
   bool closed() const { return role == SliceRole::SA; }
 };
 
+/// Whether any of `slices` is long-axis (only LA contours mark the base and the apex).
+bool hasLongAxis(const std::vector<SliceContours>& slices);
+
 /// The slices of `frame`, in order of first appearance. Roles: `roles` where given (slice
 /// name -> role), else the largest group of parallel planes (within 20 degrees) is
 /// short-axis and the rest long-axis. Throws Error naming the slice and label for a contour
