@@ -334,6 +334,7 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   for (const FitAttempt& a : checked.attempts)
     summary["folds"]["attempts"].push_back(
         {{"landmark_weight", a.weight}, {"landmarks_lowered_near_folds", a.lowered},
+         {"lsd_rotation_iterations", a.rotationIterations},
          {"mean_residual_mm", a.meanResidual}, {"problem", a.problem()}});
   summary["sliver_relaxation"] = {{"vertices", fit.relaxedVertices}, {"max_move_mm", fit.relaxedMaxMove}};
   summary["robust"] = {{"rounds", r.fit.robustRounds}, {"huber_mm", r.fit.huberMm},

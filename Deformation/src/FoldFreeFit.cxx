@@ -63,6 +63,7 @@ FoldFreeFit fitSurfaceFoldFree(const PreparedModel& model, const std::vector<Sur
   const Eigen::VectorXd given = options.landmarkWeights.size() ? options.landmarkWeights : Eigen::VectorXd::Ones(m);
   FoldFreeFit out;
   std::string tried;
+  int rotations = options.lsd.iterations; // once raised, kept for the softer weights too
   for (double scale : fo.weightScales) {
     SurfaceFitOptions o = options;
     o.lsd.weight = options.lsd.weight * scale;
@@ -71,10 +72,13 @@ FoldFreeFit fitSurfaceFoldFree(const PreparedModel& model, const std::vector<Sur
       o.pass2.weight = o.lsd.weight;
     o.landmarkWeights = given;
     std::vector<char> lowered(static_cast<std::size_t>(m), 0);
-    for (int round = 0; round <= fo.localRounds; ++round) {
+    int round = 0;
+    for (;;) {
+      o.lsd.iterations = rotations;
       SurfaceFit fit = fitSurface(model, modelLandmarks, imageLandmarks, o, base, contours);
       FitAttempt a;
       a.weight = o.lsd.weight;
+      a.rotationIterations = rotations;
       a.lowered = static_cast<int>(std::count(lowered.begin(), lowered.end(), 1));
       a.folds = surfaceFolds(fit.fitted, &fit.aligned, fo.floor);
       const Eigen::VectorXd r = (surfacePointPositions(fit.landmarks, fit.fitted) - imageLandmarks).rowwise().norm();
@@ -86,9 +90,19 @@ FoldFreeFit fitSurfaceFoldFree(const PreparedModel& model, const std::vector<Sur
         return out;
       }
       tried += (tried.empty() ? "" : "; ") + std::string("weight ") + formatNumber(a.weight, 3) +
-               (a.lowered ? " (" + std::to_string(a.lowered) + " near folds lower)" : "") + ": " + a.problem();
+               (a.lowered ? " (" + std::to_string(a.lowered) + " near folds lower)" : "") +
+               (rotations > options.lsd.iterations ? " (rotations re-estimated " + std::to_string(rotations) + "x)" : "") +
+               ": " + a.problem();
       // Missing the data is not mended by weighing it less; folds are, near them.
-      if (a.folds.sound() || round == fo.localRounds ||
+      if (a.folds.sound())
+        break;
+      // A model far from the subject's shape is sheared by one estimate of LSD's rotations:
+      // re-estimate them before any data is weighed less.
+      if (rotations < fo.rotationIterations) {
+        rotations = fo.rotationIterations;
+        continue;
+      }
+      if (round++ == fo.localRounds ||
           !lowerNearUnsound(*model.connectivity, a.folds.unsound, fit.landmarks, fo, o.landmarkWeights, lowered))
         break;
     }

@@ -144,23 +144,40 @@ TEST(FitCommand, DemoSegmentsAndFitsExampleData)
   EXPECT_LE(sd["landmark_residual_mm"]["max"].get<double>(), 2.0);
 }
 
-TEST(FitCommand, TheOriginalMethodsModelFoldsAndIsRefused)
+TEST(FitCommand, TheOriginalMethodsModelIsFittedWithItsRotationsReestimated)
 {
-  // LV_boundary.vtk's fit to ExampleData, true or segmented contours, with every option:
-  // a crumpled seam of 35-95 triangles turned over along one side from base to apex (seen
-  // by the fold check since this stop; the surface shipped before at 0.23 mm from the truth).
-  // Softer landmarks do not unfold it and leave the data (2.3 mm at weight 0.03). The fit
-  // says so in one line and writes nothing.
+  // LV_boundary.vtk is far from ExampleData's shape: after the global similarity its
+  // landmarks lie 4 mm (median, up to 12 mm) from their targets. One estimate of LSD's
+  // rotations shears it into a seam of 24 turned-over triangles; re-estimated twice, it is
+  // fold-free (measured 0.635 / 6.42 mm from the truth, radius ratio min 0.271; refused
+  // before). Interpolated (--exact), or without sliding and base limit, it still folds at
+  // every weight: the fit says so in one line and writes nothing.
   const fs::path paper = fs::path(TAGMESH_SHARED_DATA_DIR) / "LV_boundary.vtk";
   if (!fs::exists(paper))
     GTEST_SKIP() << paper << " is absent (../shared/data is not part of a user's clone)";
-  for (const std::string options : {"", " --exact", " --no-base-limit --no-sliding"}) {
+  const std::string contours = (kData / "study/truth/contours.csv").string();
+  const fs::path fitted = test::tempDir("fit-lv-boundary-soft");
+  const auto rf = test::runTagmesh("fit --contours " + contours + " --model " + paper.string() + " --truth " +
+                                   (kData / "study/truth/surface_f00.vtp").string() + " --no-fem -o " + fitted.string());
+  ASSERT_EQ(rf.exitCode, 0) << rf.err;
+  const auto s = readJson(fitted / "summary.json");
+  const auto& attempts = s["folds"]["attempts"];
+  EXPECT_EQ(attempts[0]["lsd_rotation_iterations"], 0);
+  EXPECT_NE(attempts[0]["problem"].get<std::string>().find("flipped"), std::string::npos);
+  EXPECT_EQ(attempts.back()["lsd_rotation_iterations"], 2);
+  EXPECT_EQ(s["folds"]["fitted"]["flipped_triangles"], 0);
+  EXPECT_EQ(s["folds"]["fitted"]["self_intersecting_triangles"], 0);
+  EXPECT_GE(s["quality"]["min"].get<double>(), 0.25);
+  EXPECT_GE(s["quality"]["mean"].get<double>(), 0.92);
+  EXPECT_LE(s["distance_to_truth_mm"]["mean"].get<double>(), 0.8);
+  EXPECT_LE(s["distance_to_truth_mm"]["hausdorff"].get<double>(), 8.0);
+  for (const std::string options : {" --exact", " --no-base-limit --no-sliding"}) {
     const fs::path lvb = test::tempDir("fit-lv-boundary");
-    const auto rl = test::runTagmesh("fit --contours " + (kData / "study/truth/contours.csv").string() + " --model " +
-                                     paper.string() + options + " --no-fem -o " + lvb.string());
+    const auto rl = test::runTagmesh("fit --contours " + contours + " --model " + paper.string() + options +
+                                     " --no-fem -o " + lvb.string());
     EXPECT_EQ(rl.exitCode, 2) << options;
     EXPECT_NE(rl.err.find("fold-free"), std::string::npos) << rl.err;
-    EXPECT_NE(rl.err.find("flipped triangles"), std::string::npos) << rl.err;
+    EXPECT_NE(rl.err.find("rotations re-estimated"), std::string::npos) << rl.err;
     EXPECT_EQ(std::count(rl.err.begin(), rl.err.end(), '\n'), 1) << rl.err;
     EXPECT_FALSE(fs::exists(lvb)) << options;
   }

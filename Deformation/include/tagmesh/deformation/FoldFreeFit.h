@@ -2,7 +2,8 @@
 // The fit with the fold-free guarantee: the paper's framework interpolates every landmark,
 // and inconsistent landmarks (slices shifted by breath-holds, drawing error) make the
 // interpolating surface fold. The fit is checked (SurfaceFolds.h) and, when it folds, run
-// again with the landmarks near the unsound triangles weighed less (the offending ones: the
+// again with LSD's rotations re-estimated (a model far from the subject's shape is sheared by
+// the first estimate), then with the landmarks near the unsound triangles weighed less (the offending ones: the
 // rest of the surface keeps to its data), up to localRounds times; if it still folds, with
 // all landmarks held more softly against the shape (LSD's and pass 2's weight times the next
 // of weightScales), and so on. Softer landmarks also let the surface leave its data: an
@@ -24,11 +25,13 @@ struct FoldFreeOptions {
   int localRounds = 2;     ///< rounds of lowering the landmarks near unsound triangles, per weight
   int localRings = 2;      ///< how near: within this many rings of an unsound triangle's vertices
   double localScale = 0.1; ///< their weight is multiplied by this each round
+  int rotationIterations = 2; ///< LSD rotation re-estimations once a fit folds (kept from then on)
 };
 
 struct FitAttempt {
   double weight = 0;   ///< LSD and pass-2 landmark weight
   int lowered = 0;     ///< landmarks weighed less for being near unsound triangles
+  int rotationIterations = 0; ///< LSD's rotation re-estimations
   SurfaceFolds folds;  ///< of the fitted surface (flips against the aligned model)
   double meanResidual = 0; ///< mm, landmarks to the fitted surface
   bool sound = false;
