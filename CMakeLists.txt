@@ -15,7 +15,7 @@ option(TAGMESH_BUILD_TESTING "Build TagMesh tests" ON)
 
 # Checking builds, each in its own build folder (scripts/test-sanitizers.sh):
 # TAGMESH_SANITIZE=address,undefined instruments every target; TAGMESH_BUILD_FUZZERS (clang)
-# adds libFuzzer coverage to every target and builds Testing/Fuzz (ctest label `fuzz`).
+# adds libFuzzer coverage to the parsers and builds Testing/Fuzz (ctest label `fuzz`).
 set(TAGMESH_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
 set(TAGMESH_TEST_TIMEOUT 300 CACHE STRING "Seconds a test may run (raise it for sanitizer builds)")
 option(TAGMESH_BUILD_FUZZERS "Build the libFuzzer targets of Testing/Fuzz (clang only)" OFF)
@@ -23,11 +23,8 @@ if(TAGMESH_SANITIZE)
   add_compile_options(-fsanitize=${TAGMESH_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${TAGMESH_SANITIZE})
 endif()
-if(TAGMESH_BUILD_FUZZERS)
-  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "TAGMESH_BUILD_FUZZERS needs clang (libFuzzer): configure with CXX=clang++ CC=clang")
-  endif()
-  add_compile_options(-fsanitize=fuzzer-no-link)
+if(TAGMESH_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "TAGMESH_BUILD_FUZZERS needs clang (libFuzzer): configure with CXX=clang++ CC=clang")
 endif()
 
 include(GNUInstallDirs)
@@ -69,6 +66,18 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   set(TAGMESH_ITK_UNDER_CLANG -U__clang__ -fgnuc-version=9.0 -Wno-builtin-macro-redefined)
   set_source_files_properties(Segmentation/src/ItkImageFiles.cxx Segmentation/test/ItkFiltersTest.cxx
     PROPERTIES COMPILE_OPTIONS "${TAGMESH_ITK_UNDER_CLANG}")
+endif()
+
+# libFuzzer's coverage goes only where the fuzz targets parse (Testing/Fuzz): on every
+# target it made the whole sanitizer suite a quarter slower (CGAL's meshing, docs/reliability.md).
+if(TAGMESH_BUILD_FUZZERS)
+  set_source_files_properties(
+    Segmentation/src/CsvTable.cxx Segmentation/src/ContourTable.cxx Segmentation/src/LandmarkTable.cxx
+    Segmentation/src/StudyManifest.cxx Landmarks/src/ExternalContours.cxx Landmarks/src/SliceContours.cxx
+    Deformation/src/MeshIO.cxx Deformation/src/MeshFileChecks.cxx Deformation/src/ObjReader.cxx
+    Deformation/src/PlyReader.cxx Deformation/src/SurfaceValidation.cxx Deformation/src/FemExport.cxx
+    Deformation/src/LandmarkEmbedding.cxx
+    PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()
 
 add_subdirectory(Testing/Phantom)
