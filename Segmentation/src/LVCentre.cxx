@@ -35,33 +35,30 @@ std::vector<cv::Point> inscribedCentres(const cv::Mat& mask, const cv::Mat& labe
   return at;
 }
 
-} // namespace
+constexpr double kLargestPoolMm2 = 8000; // a blood pool larger than this is not one
 
-std::vector<BloodPoolCandidate> bloodPoolCandidates(const FloatImage& detagged, double pixelMm)
+// The bright round regions of `smooth` above `level`, unsorted.
+std::vector<BloodPoolCandidate> candidatesAbove(const cv::Mat& smooth, double level, double pixelMm)
 {
-  cv::Mat m = detail::toMat(detagged), s;
-  cv::GaussianBlur(m, s, cv::Size(0, 0), 1.5);
-  const FloatImage smooth = detail::toFloatImage(s);
-  // Two Otsu levels: air and lung against tissue, then tissue against blood and fat.
-  const Eigen::Vector2d mid(0.5 * (smooth.columns - 1), 0.5 * (smooth.rows - 1));
-  const double big = std::hypot(smooth.columns, smooth.rows);
-  const double t1 = otsuThreshold(smooth, mid, big);
-  FloatImage bright = smooth;
-  for (float& x : bright.data)
-    x = std::max(x, static_cast<float>(t1));
-  const double t2 = otsuThreshold(bright, mid, big);
-  cv::Mat mask = s > t2;
+  cv::Mat mask = smooth > level;
   cv::Mat labels;
   const int components = cv::connectedComponents(mask, labels, 8, CV_32S);
   const std::vector<cv::Point> inscribed = inscribedCentres(mask, labels, components);
+  // Every region's outer boundary, also of those lying in another's hole (the pool inside a
+  // ring of bright fat or of tags joined around the heart).
   std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  std::vector<cv::Vec4i> hierarchy;
+  cv::findContours(mask, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
   std::vector<BloodPoolCandidate> out;
-  const double fov = std::min(smooth.columns, smooth.rows);
-  for (const auto& c : contours) {
+  const Eigen::Vector2d mid(0.5 * (smooth.cols - 1), 0.5 * (smooth.rows - 1));
+  const double fov = std::min(smooth.cols, smooth.rows);
+  for (std::size_t i = 0; i < contours.size(); ++i) {
+    if (hierarchy[i][3] >= 0)
+      continue; // a hole's boundary
+    const std::vector<cv::Point>& c = contours[i];
     const double area = cv::contourArea(c);
     const double areaMm2 = area * pixelMm * pixelMm;
-    if (areaMm2 < 80 || areaMm2 > 8000)
+    if (areaMm2 < 80 || areaMm2 > kLargestPoolMm2)
       continue;
     const double perimeter = cv::arcLength(c, true);
     std::vector<cv::Point> hull;
@@ -85,6 +82,24 @@ std::vector<BloodPoolCandidate> bloodPoolCandidates(const FloatImage& detagged, 
     b.score = b.circularity * b.solidity * b.solidity * std::exp(-d * d / (2 * 0.3 * 0.3));
     out.push_back(b);
   }
+  return out;
+}
+
+} // namespace
+
+std::vector<BloodPoolCandidate> bloodPoolCandidates(const FloatImage& detagged, double pixelMm)
+{
+  cv::Mat m = detail::toMat(detagged), s;
+  cv::GaussianBlur(m, s, cv::Size(0, 0), 1.5);
+  const FloatImage smooth = detail::toFloatImage(s);
+  // Two Otsu levels: air and lung against tissue, then tissue against blood and fat.
+  const Eigen::Vector2d mid(0.5 * (smooth.columns - 1), 0.5 * (smooth.rows - 1));
+  const double big = std::hypot(smooth.columns, smooth.rows);
+  const double level = otsuThreshold(smooth, mid, big);
+  FloatImage bright = smooth;
+  for (float& x : bright.data)
+    x = std::max(x, static_cast<float>(level));
+  std::vector<BloodPoolCandidate> out = candidatesAbove(s, otsuThreshold(bright, mid, big), pixelMm);
   std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
   return out;
 }

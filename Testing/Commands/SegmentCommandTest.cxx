@@ -397,3 +397,25 @@ TEST(SegmentCommand, AnApicalWallIsNotTheTailOfTheCavityEdge)
     EXPECT_GE(scored, 14) << "seed " << seed;
   }
 }
+
+TEST(SegmentCommand, ABloodPoolInsideABrightRingIsFound)
+{
+  // A large field of view (223 x 2.09 mm) with 7 mm tags at 42 degrees: above the blood
+  // level the tags and fat join into a ring around the heart, and the pool lies in its hole.
+  // Only outer outlines were candidates, so the pool was not one: 6 of seeds 1-10 with one SA
+  // slice were refused ("no blood pool found"), and with 5 SA slices 3 of 4 left 3 slices
+  // out. Every region's outline is a candidate now; the pool is found, at the seeded Dice.
+  for (int seed : {1, 4}) {
+    const fs::path dir = test::tempDir("segment-pool-in-ring-" + std::to_string(seed));
+    ASSERT_EQ(test::runTagmesh("phantom --seed " + std::to_string(seed) +
+                               " --snr 29 --sa-slices 1 --la-slices 3 --frames 4 --pixel-size 2.09 --matrix 223 "
+                               "--tag-spacing 7.07 --tag-angle 42 -o " + (dir / "study").string())
+                  .exitCode,
+              0);
+    const auto r = test::runTagmesh("segment " + (dir / "study").string() + " --no-pictures -o " + (dir / "out").string());
+    ASSERT_EQ(r.exitCode, 0) << "seed " << seed << ": " << r.err;
+    const auto dice = sliceDice(dir / "out", dir / "study/truth/contours.csv");
+    ASSERT_EQ(dice.count("SA01"), 1u) << "seed " << seed;
+    EXPECT_GE(dice.at("SA01"), 0.93) << "seed " << seed; // measured 0.962-0.967 (6 frames)
+  }
+}
