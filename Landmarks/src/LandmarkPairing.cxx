@@ -152,8 +152,9 @@ LandmarkSet pairLandmarks(const std::vector<SliceContours>& slices, const Eigen:
     pc.modelPoint = mo.fromLocal(scale * local);
     out.planes.push_back(pc);
 
+    const double modelPosition = pc.movedInsideBase ? o.baseInset : pc.relativePosition;
     const std::string where = "landmarks: slice " + s.slice + " (model plane at " +
-                              std::to_string(static_cast<int>(std::lround(100 * pc.relativePosition))) +
+                              std::to_string(static_cast<int>(std::lround(100 * modelPosition))) +
                               " % from base to apex)";
     const std::vector<CutPolyline> cuts = cutByPlane(V, F, pc.modelPoint, pc.modelNormal);
     if (cuts.empty())
@@ -168,10 +169,17 @@ LandmarkSet pairLandmarks(const std::vector<SliceContours>& slices, const Eigen:
         return enclosedArea(a->points, pc.modelNormal) > enclosedArea(b->points, pc.modelNormal);
       });
       const bool hasEndo = s.endo.rows() >= 3, hasEpi = s.epi.rows() >= 3;
+      // A slice moved inside the base from above it: the long-axis contours' ends put the base
+      // below a slice that shows the LV, which says more about them than about the model.
+      const std::string above =
+          pc.movedInsideBase ? "; the slice lies " + std::to_string(std::lround(-100 * pc.relativePosition)) +
+                                   " % of the LV's length above the base the long-axis contours' ends give: check "
+                                   "their basal ends"
+                             : "";
       if (loops.empty())
-        throw Error(where + ": the model's cut there has no closed contour");
+        throw Error(where + ": the model's cut there has no closed contour" + above);
       if (hasEndo && loops.size() < 2)
-        throw Error(where + ": the model's cut there has no cavity, the image has an endocardium");
+        throw Error(where + ": the model's cut there has no cavity, the image has an endocardium" + above);
       const CutPolyline* modelEpi = loops[0];
       const CutPolyline* modelEndo = loops.size() >= 2 ? loops[1] : nullptr;
       const Eigen::Vector3d imageCentre = loopCentroid(hasEndo ? s.endo : s.epi);
