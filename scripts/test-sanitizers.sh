@@ -4,9 +4,10 @@
 #  1. the unit and integration suite under an X server, every sanitizer finding fatal, leak
 #     checking on. Mesa's GL driver is preloaded so that it stays resident: VTK's off-screen
 #     rendering loads and unloads it, and LeakSanitizer cannot attribute (or suppress) what an
-#     unloaded library still held. Fifteen long tests are left out of this pass: each repeats, at a
+#     unloaded library still held. Sixteen long tests are left out of this pass: each repeats, at a
 #     size ASan makes take minutes, code paths other tests run, or (the install check) builds
-#     a downstream project that sanitizers add nothing to (docs/reliability.md).
+#     a downstream project that sanitizers add nothing to (docs/reliability.md). The tests of
+#     the tet mesh of ExampleData's model run in one process beside the pass.
 #  2. the fuzz targets (ctest label `fuzz`), a fixed number of runs from fixed seeds each.
 # Usage: bash scripts/test-sanitizers.sh [--no-fuzz]
 set -euo pipefail
@@ -32,11 +33,23 @@ long+='|SegmentCommand\.ExpertContoursAreKeptAtTheirFrameAndCarriedToEndSystole|
 long+='|SegmentCommand\.SlicesOnTheWrongStructureAreNamedUnsure|FitCommand\.UnsureSlicesAreLeftOutOfTheFitAndNamed'
 long+='|SegmentationAccuracy\.PhantomStudyMeetsTheAcceptanceBounds|Install\.DownstreamFindPackage'
 long+='|ContourDefects\.TheFitCorrectsTheShiftsAndBeatsTheBaselines|ContourDefects\.LongAxisPiecesArePairedPieceByPiece'
-long+='|FitCommand\.AShortAxisStackAloneIsShiftedOntoItsCentreLine)$'
+long+='|FitCommand\.AShortAxisStackAloneIsShiftedOntoItsCentreLine|FitCommand\.TheOriginalMethodsModelIsFittedWithItsRotationsReestimated)$'
+# The tests of the tet mesh of ExampleData's model run in one process, beside ctest: each
+# process meshes the model anew, 35-40 s under ASan, so one process saves five meshings.
+tets='TetMeshing.*:TetLaplacian.*:VolumeLaplacianDeformation.AffineBoundaryGivesTheAffineInterior:FemExport.*'
 cd build-asan
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 ./TagMeshDeformationTests --gtest_filter="$tets" \
+  > Testing/tet-tests.log 2>&1 &
+tet_pid=$!
 LD_PRELOAD="$gl_driver" ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 \
-  xvfb-run -a ctest --output-on-failure -j2 -LE fuzz -E "$long"
+  xvfb-run -a ctest --output-on-failure -j2 -LE fuzz -E "$long|^(TetMeshing\.|TetLaplacian\.|FemExport\.|VolumeLaplacianDeformation\.AffineBoundaryGivesTheAffineInterior$)"
+if ! wait "$tet_pid"; then
+  cat Testing/tet-tests.log
+  echo "test-sanitizers: the tet mesh tests failed (build-asan/Testing/tet-tests.log)" >&2
+  exit 1
+fi
+tail -n 1 Testing/tet-tests.log
 if [ "${1:-}" != "--no-fuzz" ]; then
   ASAN_OPTIONS=detect_leaks=1 ctest --output-on-failure -j2 -L fuzz
 fi
