@@ -49,11 +49,12 @@ void printFitSummary(const nlohmann::json& s, const std::string& out)
     const auto& last = s["folds"]["attempts"].back();
     std::cout << "  the fit folded at landmark weight " << formatNumber(s["folds"]["attempts"][0]["landmark_weight"].get<double>(), 3)
               << "; shipped at " << formatNumber(s["landmark_weight"].get<double>(), 3);
-    if (last["lsd_rotation_iterations"] != s["folds"]["attempts"][0]["lsd_rotation_iterations"])
+    const bool reestimated = last["lsd_rotation_iterations"] != s["folds"]["attempts"][0]["lsd_rotation_iterations"];
+    if (reestimated)
       std::cout << ", LSD's rotations re-estimated " << last["lsd_rotation_iterations"].get<int>() << " times";
     if (last["landmarks_lowered_near_folds"].get<int>() > 0)
-      std::cout << (last["lsd_rotation_iterations"] != s["folds"]["attempts"][0]["lsd_rotation_iterations"] ? " and" : " with")
-                << " " << last["landmarks_lowered_near_folds"].get<int>() << " landmarks near the folds weighed less";
+      std::cout << (reestimated ? " and " : " with ") << last["landmarks_lowered_near_folds"].get<int>()
+                << " landmarks near the folds weighed less";
     std::cout << " (summary.json: folds)\n";
   }
   if (s.contains("unsure_slices") && !s["unsure_slices"].empty())
@@ -142,7 +143,6 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("--huber", a->request.fit.huberMm, "Huber threshold of the robust rounds, mm")
       ->check(CLI::Range(0.05, 20.0))
       ->capture_default_str();
-
   cmd->add_option("--lsd-iterations", a->request.fit.lsd.iterations, "LSD rotation re-estimations")
       ->check(CLI::Range(0, 20))
       ->capture_default_str();
