@@ -185,7 +185,7 @@ vtkSmartPointer<vtkPolyData> readPly(const std::filesystem::path& path)
   if (!vertex || !face)
     throw Error(path.string() + ": PLY header needs a vertex element (x, y, z) and a face element (vertex_indices)");
 
-  Source src{data, body + 1, format, path};
+  Source src{data, body + 1, format, path, {}};
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble(); // coordinates as read, not rounded to float
   std::vector<std::vector<long long>> faces;

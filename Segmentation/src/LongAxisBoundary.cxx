@@ -120,6 +120,24 @@ ShortAxisBoundary longAxisBoundary(const FloatImage& detagged, const Eigen::Vect
       hi = k - 1;
       break;
     }
+  // A faint epicardium (cine: the wall against mediastinum or liver) loses to the tail of the
+  // bright cavity's edge at the least wall thickness, 7 px inside the truth: search again
+  // towards the SA slices' wall. The extent stays the first search's: the wall levels of the
+  // second, brighter where its curve takes in neighbours, cut 16 px of good wall as base.
+  if (o.expectedWallMm > 0 && hi > lo) {
+    std::vector<double> thickness;
+    for (int k = lo; k <= hi; ++k)
+      thickness.push_back((b.epi.points[k] - b.endo.points[k]).norm() * pixelMm);
+    if (median(thickness) < o.thinWallRatio * o.expectedWallMm) {
+      ro.expectedWallMm = o.expectedWallMm;
+      const ShortAxisBoundary again = shortAxisBoundary(detagged, centre, pixelMm, ro, previous);
+      if (again.epi.points.size() == b.epi.points.size()) {
+        b.epi = again.epi;
+        b.rayWallLevels = again.rayWallLevels;
+        b.wallLevel = again.wallLevel;
+      }
+    }
+  }
   // Too few rays between the cuts (little of the slice looks like wall): no curves, so
   // the caller leaves this frame out instead of shipping a guess.
   if (hi - lo + 1 < kMinLongAxisRays) {

@@ -499,8 +499,11 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
         if (span > 0 && (last - from).dot(dir) < 0.5 * span)
           origin = from + 0.4 * (*apex - from);
       }
-      const ShortAxisBoundary b = longAxisBoundary(detagged[s][f], origin, dir.normalized(), pixelSize(g),
-                                                   o.longAxis, previous ? &*previous : nullptr);
+      LongAxisBoundaryOptions lo = o.longAxis;
+      lo.expectedWallMm = typicalWall; // the SA slices' (0 without any)
+      lo.thinWallRatio = o.thinWallRatio;
+      const ShortAxisBoundary b = longAxisBoundary(detagged[s][f], origin, dir.normalized(), pixelSize(g), lo,
+                                                   previous ? &*previous : nullptr);
       if (b.endo.empty() || b.epi.empty()) {
         ++out.slices[s].leftOut["no wall found along the LV axis"];
         previous.reset(); // the next frame searches afresh

@@ -6,9 +6,10 @@
 //
 //   TagMeshRobustnessSweep [--tagmesh EXE] [--work DIR] [--runs N] [--from K] [--only K]
 //                          [--quick] [--jobs J] [--timeout S] [--sweep-seed S] [--keep]
-//                          [--no-given-contours]
+//                          [--no-given-contours] [--cine]
 // Each variant is also segmented with the truth's end-diastolic contours given as an expert's
-// (--init-contours; not with --quick or --no-given-contours).
+// (--init-contours; not with --quick or --no-given-contours). --cine turns every variant into
+// an untagged cine study (its other draws kept).
 #include "ChildProcess.h"
 #include "SweepScores.h"
 #include "SweepVariant.h"
@@ -35,7 +36,7 @@ struct Settings {
   int runs = 100, from = 0, only = -1, jobs = 1;
   double timeout = 600;
   std::uint64_t sweepSeed = 17;
-  bool quick = false, keep = false;
+  bool quick = false, keep = false, cine = false;
   bool givenContours = true; ///< also segment with the truth's ED contours given (not with --quick)
 };
 
@@ -359,6 +360,7 @@ Settings parse(int argc, char** argv)
     else if (a == "--quick") s.quick = true;
     else if (a == "--keep") s.keep = true;
     else if (a == "--no-given-contours") s.givenContours = false;
+    else if (a == "--cine") s.cine = true;
     else throw std::runtime_error("unknown option " + a);
   }
   return s;
@@ -378,7 +380,9 @@ int main(int argc, char** argv)
   fs::create_directories(s.work);
   std::vector<Variant> variants;
   for (int k = s.only >= 0 ? s.only : s.from; k < (s.only >= 0 ? s.only + 1 : s.from + s.runs); ++k) {
-    const Variant v = drawVariant(s.sweepSeed, k);
+    Variant v = drawVariant(s.sweepSeed, k);
+    if (s.cine)
+      v = cineVariant(v);
     variants.push_back(s.quick ? quickVariant(v) : v);
   }
   std::vector<VariantResult> results(variants.size());

@@ -26,8 +26,11 @@ bool Variant::realistic() const
 
 std::string Variant::group() const
 {
-  if (cine)
-    return "cine";
+  if (cine) { // with a realism effect besides the contrast, or (the sweep's --cine) without
+    Variant contrastOnly = *this;
+    contrastOnly.cine = false;
+    return contrastOnly.realistic() ? "cine" : "cine-plain";
+  }
   if (realistic())
     return tagged ? "realism" : "realism-untagged";
   if (!tagged)
@@ -111,6 +114,13 @@ Variant quickVariant(Variant v)
   v.laSlices = std::min(v.laSlices, 1);
   v.frames = 12;
   v.columns = v.rows = 160;
+  return v;
+}
+
+Variant cineVariant(Variant v)
+{
+  v.tagged = false;
+  v.cine = true;
   return v;
 }
 

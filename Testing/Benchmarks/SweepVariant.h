@@ -37,4 +37,8 @@ Variant drawVariant(std::uint64_t sweepSeed, int k, double realismShare = 0.4);
 /// its other draws: the ctest subset runs these.
 Variant quickVariant(Variant v);
 
+/// The same variant as an untagged cine (bSSFP) study, its other draws kept: the sweep's
+/// `--cine` measures the contrast most clinical studies have.
+Variant cineVariant(Variant v);
+
 } // namespace tagmesh::sweep

@@ -419,3 +419,28 @@ TEST(SegmentCommand, ABloodPoolInsideABrightRingIsFound)
     EXPECT_GE(dice.at("SA01"), 0.93) << "seed " << seed; // measured 0.962-0.967 (6 frames)
   }
 }
+
+TEST(SegmentCommand, AFaintCineLongAxisEpicardiumIsNotTheCavityEdgesTail)
+{
+  // Cine: the wall (0.25 of the signal) against mediastinum or liver (0.30-0.35) is a faint
+  // edge beside the bright cavity's, whose blurred tail won at the least wall thickness: these
+  // long-axis epicardia lay 6.9 and 3.6 px inside the truth's at end-diastole. Searched again
+  // towards the SA slices' wall, every LA curve is within 1.5 px (2 px at the second frame).
+  for (const char* options :
+       {"--seed 47542 --snr 11.456 --sa-slices 3 --la-slices 1 --pixel-size 1.205 --matrix 178 178 --base-descent 8.926 "
+        "--papillary",
+        "--seed 77925 --snr 28.11 --sa-slices 7 --la-slices 3 --pixel-size 1.974 --matrix 239 239 --coil-bias 0.134"}) {
+    const std::string seed = std::string(options).substr(7, 5);
+    int scored = 0;
+    for (const ContourAgreement& a : phantomContourAgreement(test::tempDir("segment-cine-la-" + seed),
+                                                             std::string(options) + " --contrast cine --frames 2")) {
+      if (a.slice.rfind("LA", 0) != 0 || !a.inReference)
+        continue;
+      ++scored;
+      ASSERT_TRUE(a.inResult) << "seed " << seed << " " << a.slice << " frame " << a.frame;
+      EXPECT_LE(a.endoDistance, 1.5) << "seed " << seed << " " << a.slice << " frame " << a.frame;
+      EXPECT_LE(a.epiDistance, a.frame == 0 ? 1.5 : 2.0) << "seed " << seed << " " << a.slice << " frame " << a.frame;
+    }
+    EXPECT_GE(scored, 2) << "seed " << seed;
+  }
+}

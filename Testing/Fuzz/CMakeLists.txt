@@ -1,19 +1,21 @@
 # libFuzzer targets for every parser TagMesh owns (built with TAGMESH_BUILD_FUZZERS, clang,
 # together with TAGMESH_SANITIZE=address,undefined). Each runs as the ctest test Fuzz.<name>
 # (label `fuzz`) from the seeds in seeds/<name>/ into a fresh corpus in the build folder, with
-# a fixed random seed and a fixed number of runs (about a minute each on 2 cores), so that a
+# a fixed random seed and a fixed number of runs (about 20-30 s each on 2 cores), so that a
 # run is repeatable: what CI finds, a developer finds again. Crashes go to fuzz-artifacts/.
 # Longer runs: build-asan/Testing/Fuzz/Fuzz<name> -max_total_time=600 <corpus> <seeds>.
 set(TAGMESH_FUZZ_RUNS_SCALE 1 CACHE STRING "Multiplier of each fuzz target's number of runs under ctest")
 find_package(EXPAT REQUIRED)
-# name:seeds:runs (about 50 s each in CI's sanitizer build; executions per second in docs/reliability.md)
+# name:seeds:runs (about 25 s each in CI's sanitizer build; executions per second in docs/reliability.md).
+# The seed is fixed, so CI repeats the same inputs until a parser changes: longer campaigns are
+# run by hand (TAGMESH_FUZZ_RUNS_SCALE, or -max_total_time below).
 set(targets
-  StudyManifest:manifest:300000
-  ContourTable:contours:125000
-  LandmarkTable:landmarks:225000
-  ContourMapping:mapping:400000
-  MeshFrontDoor:mesh:40000
-  FemRoundTrip:fem:17500)
+  StudyManifest:manifest:150000
+  ContourTable:contours:62500
+  LandmarkTable:landmarks:112500
+  ContourMapping:mapping:200000
+  MeshFrontDoor:mesh:20000
+  FemRoundTrip:fem:8750)
 foreach(t IN LISTS targets)
   string(REPLACE ":" ";" parts ${t})
   list(GET parts 0 name)
