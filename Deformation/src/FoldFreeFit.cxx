@@ -89,10 +89,13 @@ FoldFreeFit fitSurfaceFoldFree(const PreparedModel& model, const std::vector<Sur
         out.fit = std::move(fit);
         return out;
       }
+      std::string how; // what this attempt changed, in one parenthesis
+      if (a.lowered)
+        how = std::to_string(a.lowered) + " near folds lower";
+      if (rotations > options.lsd.iterations)
+        how += (how.empty() ? "" : ", ") + std::string("rotations re-estimated ") + std::to_string(rotations) + "x";
       tried += (tried.empty() ? "" : "; ") + std::string("weight ") + formatNumber(a.weight, 3) +
-               (a.lowered ? " (" + std::to_string(a.lowered) + " near folds lower)" : "") +
-               (rotations > options.lsd.iterations ? " (rotations re-estimated " + std::to_string(rotations) + "x)" : "") +
-               ": " + a.problem();
+               (how.empty() ? "" : " (" + how + ")") + ": " + a.problem();
       // Missing the data is not mended by weighing it less; folds are, near them.
       if (a.folds.sound())
         break;
