@@ -442,7 +442,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     };
     for (int f : frameOrder(study.endDiastolicFrame, frames)) {
       std::vector<Eigen::Vector3d> c;
-      std::vector<double> area;
+      std::vector<double> area, saWalls;
       Eigen::Vector3d saNormal = Eigen::Vector3d::UnitZ();
       for (std::size_t i = 0; i < saCount; ++i)
         if (keep[i][f] && !bounds[i][f].endo.empty()) {
@@ -450,6 +450,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
           const Eigen::Vector2d m = contourCentroid(bounds[i][f].endo);
           c.push_back(gi.toPatient(m.x(), m.y()));
           area.push_back(contourArea(bounds[i][f].endo));
+          saWalls.push_back(wallThicknessMm(bounds[i][f], pixelSize(gi)));
           saNormal = gi.normal();
         }
       const std::optional<LVAxis> lvAxis = lvAxisFromShortAxis(c, area, saNormal);
@@ -500,7 +501,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
           origin = from + 0.4 * (*apex - from);
       }
       LongAxisBoundaryOptions lo = o.longAxis;
-      lo.expectedWallMm = typicalWall; // the SA slices' (0 without any)
+      lo.expectedWallMm = saWalls.empty() ? typicalWall : median(saWalls); // the SA slices' now
       lo.thinWallRatio = o.thinWallRatio;
       const ShortAxisBoundary b = longAxisBoundary(detagged[s][f], origin, dir.normalized(), pixelSize(g), lo,
                                                    previous ? &*previous : nullptr);

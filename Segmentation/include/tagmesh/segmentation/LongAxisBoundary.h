@@ -25,7 +25,7 @@ struct LongAxisBoundaryOptions {
   double minWallRatio = 0.75;   ///< of the typical wall/blood ratio, where the base cuts the wall
   double apexWindowDeg = 50;    ///< rays within this of the apex direction are never cut as base
   double endoHookMm = 6.0;      ///< endocardial ends replaced by the straight wall before them (0 = off)
-  /// Over 0 (the SA slices' wall at end-diastole): a wall found thinner than `thinWallRatio`
+  /// Over 0 (the SA slices' wall in this frame): a wall found thinner than `thinWallRatio`
   /// of it is searched again, pulled towards it; the curves keep the first search's extent.
   double expectedWallMm = 0;
   double thinWallRatio = 0.5;
