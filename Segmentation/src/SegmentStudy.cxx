@@ -450,7 +450,8 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
           const Eigen::Vector2d m = contourCentroid(bounds[i][f].endo);
           c.push_back(gi.toPatient(m.x(), m.y()));
           area.push_back(contourArea(bounds[i][f].endo));
-          saWalls.push_back(wallThicknessMm(bounds[i][f], pixelSize(gi)));
+          if (const double t = wallThicknessMm(bounds[i][f], pixelSize(gi)); t > 0)
+            saWalls.push_back(t); // drawn curves need not pair point by point (0)
           saNormal = gi.normal();
         }
       const std::optional<LVAxis> lvAxis = lvAxisFromShortAxis(c, area, saNormal);
@@ -501,7 +502,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
           origin = from + 0.4 * (*apex - from);
       }
       LongAxisBoundaryOptions lo = o.longAxis;
-      lo.expectedWallMm = saWalls.empty() ? typicalWall : median(saWalls); // the SA slices' now
+      lo.expectedWallMm = saWalls.empty() ? typicalWall : median(saWalls); // this frame's SA wall
       lo.thinWallRatio = o.thinWallRatio;
       const ShortAxisBoundary b = longAxisBoundary(detagged[s][f], origin, dir.normalized(), pixelSize(g), lo,
                                                    previous ? &*previous : nullptr);
