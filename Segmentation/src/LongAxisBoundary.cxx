@@ -130,12 +130,10 @@ ShortAxisBoundary longAxisBoundary(const FloatImage& detagged, const Eigen::Vect
       thickness.push_back((b.epi.points[k] - b.endo.points[k]).norm() * pixelMm);
     if (median(thickness) < o.thinWallRatio * o.expectedWallMm) {
       ro.expectedWallMm = o.expectedWallMm;
-      const ShortAxisBoundary again = shortAxisBoundary(detagged, centre, pixelMm, ro, previous);
-      if (again.epi.points.size() == b.epi.points.size()) {
-        b.epi = again.epi;
-        b.rayWallLevels = again.rayWallLevels;
-        b.wallLevel = again.wallLevel;
-      }
+      ShortAxisBoundary again = shortAxisBoundary(detagged, centre, pixelMm, ro, previous); // the same rays
+      b.epi = std::move(again.epi);
+      b.rayWallLevels = std::move(again.rayWallLevels);
+      b.wallLevel = again.wallLevel;
     }
   }
   // Too few rays between the cuts (little of the slice looks like wall): no curves, so
