@@ -2,6 +2,7 @@
 
 #include "Fourier.h"
 #include "tagmesh/segmentation/Error.h"
+#include "tagmesh/segmentation/HalfLevelEdge.h"
 #include "tagmesh/segmentation/PolarPath.h"
 #include "tagmesh/segmentation/Median.h"
 
@@ -238,6 +239,24 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
     wallSamples.insert(wallSamples.end(), ray.begin(), ray.end());
   }
   out.wallLevel = median(wallSamples);
+  // The endocardium moved to its half level (HalfLevelEdge.h): between the ray's blood
+  // plateau 1.5-3 px inside and its wall level, unless they differ by little; at most the
+  // window across the wall (a ray running along it near a long-axis base moves along the
+  // wall: the ends flared out into the atrium). The pool's centre as the blood level,
+  // brighter where a cavity ends within the slab, moved ExampleData's endocardia 0.1 mm
+  // further in. Not the epicardium: a wall of a few pixels blurred by the de-tagging has no
+  // plateau on either side (its middle still falls from the blood), nor has an oblique
+  // apical epicardium's ramp near it; the half level there lost 0.1-0.2 mm.
+  const int near = static_cast<int>(1.5 / dr), far = static_cast<int>(3.0 / dr);
+  for (int k = 0; hasPool && o.halfLevelWindowPx > 0 && k < K; ++k) {
+    std::vector<double> pool;
+    for (int n = std::max(0, endoPath[k] - far); n <= endoPath[k] - near; ++n)
+      pool.push_back(I[k][n]);
+    const double inner = pool.empty() ? out.bloodLevel : median(pool), outer = out.rayWallLevels[k];
+    const int window = std::max(1, static_cast<int>(std::lround(o.halfLevelWindowPx * across[k] / dr)));
+    if (inner - outer >= o.halfLevelMinContrast * contrast)
+      out.endo.points[k] = centre + halfLevelCrossing(I[k], endoPath[k], window, inner, outer, last[k]) * dr * dirs[k];
+  }
   return out;
 }
 

@@ -1,6 +1,7 @@
 // Tag analysis on analytic images whose tag lines and crossings are known exactly.
 #include "tagmesh/segmentation/Error.h"
 #include "tagmesh/segmentation/GaborFilterBank.h"
+#include "tagmesh/segmentation/HalfLevelEdge.h"
 #include "tagmesh/segmentation/PolarPath.h"
 #include "tagmesh/segmentation/ShortAxisBoundary.h"
 #include "tagmesh/segmentation/TagCrossings.h"
@@ -222,6 +223,7 @@ TEST(ShortAxisBoundary, EndocardiumOfABlurredPoolIsUnbiased)
   for (double width : {1.0, 0.0}) {
     ShortAxisBoundaryOptions o;
     o.edgeWidthPx = width;
+    o.halfLevelWindowPx = 0; // the search's own edge
     const ShortAxisBoundary b = shortAxisBoundary(img, {51, 49}, 1.4, o);
     ASSERT_FALSE(b.endo.empty());
     double mean = 0;
@@ -232,6 +234,13 @@ TEST(ShortAxisBoundary, EndocardiumOfABlurredPoolIsUnbiased)
     else
       EXPECT_LT(mean, 14.85); // the bias this option removes
   }
+  // Moved to its half level, the edge is as wide as the wall's middle is from it: the wall's
+  // level taken there is still 15 above the wall's own, so the half level lies 0.15 px out.
+  double mean = 0;
+  const ShortAxisBoundary b = shortAxisBoundary(img, {51, 49}, 1.4);
+  for (const auto& p : b.endo.points)
+    mean += std::hypot(p.x() - 50.3, p.y() - 49.6) / static_cast<double>(b.endo.points.size());
+  EXPECT_NEAR(mean, 15.0, 0.2);
 }
 
 TEST(ShortAxisBoundary, WallThicknessIsTakenAcrossTheWallNotAlongTheRay)
@@ -269,4 +278,61 @@ TEST(ShortAxisBoundary, WallThicknessIsTakenAcrossTheWallNotAlongTheRay)
   }
   ASSERT_GT(n, 10);
   EXPECT_LT(error / n, 1.0);
+}
+
+TEST(HalfLevelEdge, AnObliqueBoundaryThroughTheSlabCrossesHalfWayAtItsCentrePlane)
+{
+  // The boundary moves from 18 to 26 samples through the slab (200 planes), each plane's
+  // step blurred by 1 sample: a ramp whose half level is the centre plane's 22, wherever
+  // the search starts within the window. Levels 300 inside, 100 outside.
+  std::vector<double> profile(50);
+  for (int x = 0; x < 50; ++x) {
+    double inside = 0;
+    for (int z = 0; z < 200; ++z)
+      inside += 0.5 * std::erfc((x - (18 + 8 * (z + 0.5) / 200)) / M_SQRT2) / 200;
+    profile[x] = 100 + 200 * inside;
+  }
+  for (int at : {19, 22, 25})
+    EXPECT_NEAR(halfLevelCrossing(profile, at, 4, 300, 100, 49), 22.0, 0.02) << "from " << at;
+  EXPECT_EQ(halfLevelCrossing(profile, 30, 4, 300, 100, 49), 30.0); // no crossing within 4
+  EXPECT_EQ(halfLevelCrossing(profile, 22, 4, 300, 100, 20), 22.0); // the samples end first
+  // A rising edge (to fat): the same ramp upside down.
+  for (double& p : profile)
+    p = 400 - p;
+  EXPECT_NEAR(halfLevelCrossing(profile, 24, 4, 100, 300, 49), 22.0, 0.02);
+}
+
+TEST(ShortAxisBoundary, AnOvalEndocardiumIsFoundOnItsEdgeOnEveryRay)
+{
+  // An oval pool (semi-axes 15 and 10 px, blurred by 1 px) seen from off its centre, a wall
+  // 6 px thick, dark beyond. The path through the ray samples (a quarter pixel apart, each
+  // step between rays costing) rounds and flattens the radii; each ray's own half level does
+  // not. Distance of the endocardial points to the true oval, on average.
+  auto ovalLevel = [](double u, double v) { return std::hypot((u - 40.3) / 15.0, (v - 39.6) / 10.0); };
+  FloatImage img(80, 80);
+  for (int v = 0; v < 80; ++v)
+    for (int u = 0; u < 80; ++u) {
+      double s = 0;
+      for (int b = 0; b < 4; ++b)
+        for (int a = 0; a < 4; ++a) {
+          const double x = u + (a - 1.5) / 4, y = v + (b - 1.5) / 4, e = ovalLevel(x, y);
+          s += (e < 1 ? 700 : (std::hypot((x - 40.3) / 21.0, (y - 39.6) / 16.0) < 1 ? 250 : 80)) / 16.0;
+        }
+      img.at(u, v) = static_cast<float>(s);
+    }
+  auto meanDistance = [&](double window) {
+    ShortAxisBoundaryOptions o;
+    o.halfLevelWindowPx = window;
+    const ShortAxisBoundary b = shortAxisBoundary(img, {43, 41}, 1.4, o);
+    double mean = 0;
+    for (const auto& p : b.endo.points) {
+      // Distance to the oval along its normal, to first order: (level - 1) / |grad level|.
+      const double x = (p.x() - 40.3) / 225.0, y = (p.y() - 39.6) / 100.0;
+      mean += std::abs(ovalLevel(p.x(), p.y()) - 1) * ovalLevel(p.x(), p.y()) / std::hypot(x, y) /
+              static_cast<double>(b.endo.points.size());
+    }
+    return mean;
+  };
+  EXPECT_LT(meanDistance(1.0), 0.06); // measured 0.038 px
+  EXPECT_GT(meanDistance(0.0), 0.1);  // the path's own: 0.127 px
 }

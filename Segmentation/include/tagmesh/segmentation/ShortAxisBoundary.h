@@ -1,7 +1,7 @@
 #pragma once
 // Endo- and epicardial contours of one short-axis slice frame by dynamic programming on rays
 // from the LV centre (the de-tagged image, pixel units). The endocardium is the bright-to-dark
-// edge around the blood pool, the epicardium the strongest edge of either sign beyond it that
+// edge around the blood pool (at its half level), the epicardium the strongest edge of either sign beyond it that
 // crosses no bright layer (fat, RV blood) on the way, with
 // the wall thickness kept smooth around the ventricle (shape coupling). When the previous
 // frame's contours are given, the search stays in a band around them (temporal consistency).
@@ -29,6 +29,11 @@ struct ShortAxisBoundaryOptions {
   /// Over 0: the first epicardial pass is pulled towards this wall thickness too (the study's
   /// other slices), not only the second towards the first's.
   double expectedWallMm = 0;
+  /// The endocardium found is moved to where its ray passes half way between the blood
+  /// plateau and the wall's level, within this many pixels (0: the steepest point stays),
+  /// when those levels differ by this fraction of the blood/tissue contrast.
+  double halfLevelWindowPx = 1.0;
+  double halfLevelMinContrast = 0.25;
 };
 
 struct ShortAxisBoundary {
