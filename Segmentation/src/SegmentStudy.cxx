@@ -17,8 +17,6 @@
 namespace tagmesh {
 namespace {
 
-double pixelSize(const SliceGeometry& g) { return std::sqrt(g.columnSpacing * g.rowSpacing); }
-
 void appendContour(std::vector<ContourPoint>& out, const StudyImage& s, int frame, const char* label, const Contour2D& c)
 {
   for (std::size_t i = 0; i < c.points.size(); ++i) {
@@ -214,7 +212,7 @@ std::vector<TagFamily> prescribedTagFamilies(const StudyImage& s)
   if (!(s.tagSpacingMm > 0))
     return out;
   for (double a : s.tagAnglesDeg)
-    out.push_back({s.tagSpacingMm / pixelSize(s.image.geometry), a});
+    out.push_back({s.tagSpacingMm / s.image.geometry.pixelMm(), a});
   return out;
 }
 
@@ -290,7 +288,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
         candidates.push_back({BloodPoolCandidate{given.back().at(first).centre, 0, 1, 1, 1}});
       else {
         std::vector<BloodPoolCandidate> found =
-            poolCandidates(detagged[s], out.slices[s], study.endDiastolicFrame, pixelSize(g));
+            poolCandidates(detagged[s], out.slices[s], study.endDiastolicFrame, g.pixelMm());
         // A click on this slice, else the seed projected on it: the pool it falls in.
         const auto click = std::find_if(o.points.begin(), o.points.end(),
                                         [&](const SlicePoint& p) { return p.slice == study.slices[s].name; });
@@ -305,7 +303,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
         if (at && !detagged[s][0].inside(at->x(), at->y()))
           throw Error(study.slices[s].name + ": the " + (click != o.points.end() ? "clicked" : "seed") +
                       " point projects outside the image");
-        candidates.push_back(at ? clickedCandidate(found, at->head<2>(), pixelSize(g)) : found);
+        candidates.push_back(at ? clickedCandidate(found, at->head<2>(), g.pixelMm()) : found);
       }
     }
   const std::vector<std::optional<Eigen::Vector2d>> centres = chooseLVCentres(candidates, geometry, names);
@@ -322,7 +320,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       previous = &drawn->second;
     const Eigen::Vector2d c = previous && !previous->endo.empty() ? contourCentroid(previous->endo)
                                                                   : (previous ? previous->centre : *centres[i]);
-    bounds[i][f] = shortAxisBoundary(detagged[sa[i]][f], c, pixelSize(study.slices[sa[i]].image.geometry), bo, previous);
+    bounds[i][f] = shortAxisBoundary(detagged[sa[i]][f], c, study.slices[sa[i]].image.geometry.pixelMm(), bo, previous);
     if (drawn != given[i].end()) {
       bounds[i][f].endo = drawn->second.endo;
       bounds[i][f].epi = drawn->second.epi;
@@ -333,7 +331,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     if (centres[i]) {
       out.slices[sa[i]].centre = *centres[i];
       segmentFrame(i, start[i], nullptr, o.boundary);
-      wall[i] = wallThicknessMm(bounds[i][start[i]], pixelSize(study.slices[sa[i]].image.geometry));
+      wall[i] = wallThicknessMm(bounds[i][start[i]], study.slices[sa[i]].image.geometry.pixelMm());
       walls.push_back(wall[i]);
     }
   const double typicalWall = median(walls);
@@ -450,7 +448,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
           const Eigen::Vector2d m = contourCentroid(bounds[i][f].endo);
           c.push_back(gi.toPatient(m.x(), m.y()));
           area.push_back(contourArea(bounds[i][f].endo));
-          if (const double t = wallThicknessMm(bounds[i][f], pixelSize(gi)); t > 0)
+          if (const double t = wallThicknessMm(bounds[i][f], gi.pixelMm()); t > 0)
             saWalls.push_back(t); // drawn curves need not pair point by point (0)
           saNormal = gi.normal();
         }
@@ -494,7 +492,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
         basal = std::min(basal, (x - mean).dot(axis));
         apical = std::max(apical, (x - mean).dot(axis));
       }
-      if (const auto apex = poolEndAlong(detagged[s][f], origin, dir.normalized(), pixelSize(g))) {
+      if (const auto apex = poolEndAlong(detagged[s][f], origin, dir.normalized(), g.pixelMm())) {
         const Eigen::Vector2d from = g.toPixel(mean + basal * axis).head<2>();
         const Eigen::Vector2d last = g.toPixel(mean + apical * axis).head<2>();
         const double span = (*apex - from).dot(dir);
@@ -504,7 +502,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       LongAxisBoundaryOptions lo = o.longAxis;
       lo.expectedWallMm = saWalls.empty() ? typicalWall : median(saWalls); // this frame's SA wall
       lo.thinWallRatio = o.thinWallRatio;
-      const ShortAxisBoundary b = longAxisBoundary(detagged[s][f], origin, dir.normalized(), pixelSize(g), lo,
+      const ShortAxisBoundary b = longAxisBoundary(detagged[s][f], origin, dir.normalized(), g.pixelMm(), lo,
                                                    previous ? &*previous : nullptr);
       if (b.endo.empty() || b.epi.empty()) {
         ++out.slices[s].leftOut["no wall found along the LV axis"];

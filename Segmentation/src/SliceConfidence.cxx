@@ -159,7 +159,7 @@ std::vector<SliceConfidence> shortAxisConfidence(const std::vector<SliceContours
     const Eigen::Vector2d c = contourCentroid(b.endo.empty() ? b.epi : b.endo);
     at.push_back(i);
     centre.push_back(s.geometry.toPatient(c.x(), c.y()));
-    wallMm.push_back(median(rayThickness(b)) * std::sqrt(s.geometry.columnSpacing * s.geometry.rowSpacing));
+    wallMm.push_back(median(rayThickness(b)) * s.geometry.pixelMm());
     epiArea.push_back(areaMm2(b.epi, s.geometry));
     cavityArea.push_back(b.endo.empty() ? 0.0 : areaMm2(b.endo, s.geometry));
   }

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <cmath>
 #include <string>
 
 namespace tagmesh {
@@ -18,6 +19,8 @@ struct SliceGeometry {
   double thickness = 1.0;      ///< SliceThickness, mm
 
   Eigen::Vector3d normal() const { return rowDirection.cross(columnDirection); }
+  /// One in-plane pixel size for isotropic image steps (the boundary rays): the geometric mean.
+  double pixelMm() const { return std::sqrt(columnSpacing * rowSpacing); }
   /// Patient point of pixel coordinates (u = column, v = row; pixel centres at integers).
   Eigen::Vector3d toPatient(double u, double v) const
   {
