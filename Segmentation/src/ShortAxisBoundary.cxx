@@ -108,6 +108,11 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
   const double contrast = std::max(1e-9, std::abs(out.bloodLevel - out.threshold));
   const double gScale = contrast; // a full blood/tissue step over about two pixels
   const int maxJump = std::max(1, static_cast<int>(std::ceil(1.0 / dr)));
+  // The endocardium's jump limit per ray: wider near the middle of an open span (the apex).
+  std::vector<int> endoJumps(K, maxJump);
+  for (int k = 0; k < K && !closed; ++k)
+    if (std::abs(o.spanDeg * (k / (K - 1.0) - 0.5)) <= o.apexJumpDeg)
+      endoJumps[k] = std::max(1, static_cast<int>(std::ceil(o.apexJumpPx / dr)));
   const double stepCost = 0.02;
   const double band = o.bandMm / pixelMm;
   auto priorRadius = [&](const Contour2D& c, int k) {
@@ -133,7 +138,7 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
         C[k][n] = G[k][n] / gScale + 0.5 * std::max(0.0, tissue * dr - o.edgeWidthPx);
       }
     }
-    endoPath = minimalPolarPath(C, maxJump, stepCost, closed);
+    endoPath = minimalPolarPath(C, endoJumps, stepCost, closed);
     for (int k = 0; k < K; ++k)
       out.endo.points.push_back(centre + endoPath[k] * dr * dirs[k]);
   }

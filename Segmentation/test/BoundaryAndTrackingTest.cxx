@@ -69,6 +69,35 @@ TEST(LongAxisBoundary, ADarkApexIsNotTakenForTheBase)
     EXPECT_NEAR(p.y(), 30.0, 4.5) << "a base end at (" << p.x() << ", " << p.y() << ")"; // measured 4.1 short
 }
 
+TEST(LongAxisBoundary, APointedApexSeenFromMidCavityIsFollowedToItsTip)
+{
+  // A cavity 40 px wide that narrows as a parabola from v = 70 to its tip at v = 110, a wall
+  // about 8 px thick, dark beyond; rays from (60, 68), 42 px from the tip. One pixel of
+  // radius per ray (2.6 degrees apart) cut across the tip.
+  FloatImage img(120, 150);
+  auto halfWidth = [](double v, double w, double tip) {
+    return v <= 70 ? w : w * std::sqrt(std::max(0.0, (tip - v) / (tip - 70)));
+  };
+  for (int v = 0; v < 150; ++v)
+    for (int u = 0; u < 120; ++u) {
+      const double d = std::abs(u - 60.0);
+      img.at(u, v) = d < halfWidth(v, 20, 110) && v < 110 ? 700.f : (d < halfWidth(v, 28, 118) && v < 118 ? 300.f : 60.f);
+    }
+  for (double jump : {1.0, options().rays.apexJumpPx}) {
+    LongAxisBoundaryOptions o = options();
+    o.rays.apexJumpPx = jump;
+    const ShortAxisBoundary b = longAxisBoundary(img, {60, 68}, {0, 1}, 1.0, o);
+    ASSERT_GE(b.endo.points.size(), 8u);
+    double apexMost = 0;
+    for (const auto& p : b.endo.points)
+      apexMost = std::max(apexMost, p.y());
+    if (jump > 1)
+      EXPECT_NEAR(apexMost, 110.0, 1.5); // measured 109.5
+    else
+      EXPECT_LT(apexMost, 105.0); // the cut this option removes (measured 102.7)
+  }
+}
+
 TEST(LVCentre, ADecoyCannotTiltTheAxisAndASliceWithoutAPoolGetsItsCrossing)
 {
   // Six SA slices 10 mm apart along z; slice 2 has no candidate, slice 3 a decoy 50 px off

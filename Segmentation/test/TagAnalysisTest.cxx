@@ -134,6 +134,15 @@ TEST(PolarPath, FollowsTheCheapestRowAndClosesTheLoop)
   for (int k = 0; k < 64; ++k)
     EXPECT_EQ(path[k], static_cast<int>(std::lround(10 + 3 * std::sin(2 * M_PI * k / 64))));
   EXPECT_THROW(minimalPolarPath({}, 1, 0.0, true), Error);
+  // Per-column limits: a peak of 6 rows over two columns is reached only where allowed.
+  std::vector<std::vector<double>> peak(9, std::vector<double>(20, 1.0));
+  for (int k = 0; k < 9; ++k)
+    peak[k][k == 4 ? 16 : 10] = -1;
+  std::vector<int> jumps(9, 1);
+  EXPECT_EQ(minimalPolarPath(peak, jumps, 0.01, false)[4], 10); // cuts across the peak
+  jumps[4] = jumps[5] = 6;
+  EXPECT_EQ(minimalPolarPath(peak, jumps, 0.01, false)[4], 16);
+  EXPECT_THROW(minimalPolarPath(peak, std::vector<int>(8, 1), 0.01, false), Error);
 }
 
 TEST(ShortAxisBoundary, ThinWallBeyondABlurredEndocardialEdge)

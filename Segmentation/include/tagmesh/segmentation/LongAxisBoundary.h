@@ -19,6 +19,11 @@ struct LongAxisBoundaryOptions {
     // counts from the threshold on, which keeps the path from wandering (with the short-axis
     // edge width, ExampleData's LA contours were 0.02-0.08 mm farther from the truth).
     o.edgeWidthPx = 0;
+    // The apex seen from mid-cavity is pointed: 11 px farther than the rays 25 degrees either
+    // side on a plain cine phantom, where 1 px per ray cut across the cavity's tip 9 px short.
+    // Not near the base, where the larger jumps let the curves' ends run 9 mm off.
+    o.apexJumpPx = 1.5;
+    o.apexJumpDeg = 50;
     return o;
   }();
   double halfSpanDeg = 155;     ///< rays cover apex direction +/- this

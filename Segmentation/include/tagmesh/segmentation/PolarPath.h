@@ -11,4 +11,9 @@ namespace tagmesh {
 /// per column. Throws Error for an empty or ragged table.
 std::vector<int> minimalPolarPath(const std::vector<std::vector<double>>& cost, int maxJump, double stepCost, bool closed);
 
+/// The same with each column's own limit: maxJumps[k] rows from column k - 1 to column k
+/// (for a closed path, from the last column to column 0). Throws Error unless one per column.
+std::vector<int> minimalPolarPath(const std::vector<std::vector<double>>& cost, const std::vector<int>& maxJumps,
+                                  double stepCost, bool closed);
+
 } // namespace tagmesh

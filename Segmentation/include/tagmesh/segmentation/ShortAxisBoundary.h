@@ -15,6 +15,10 @@ struct ShortAxisBoundaryOptions {
   double startAngleDeg = 0;   ///< first ray, degrees from +u towards +v
   double spanDeg = 360;       ///< under 360: an open contour over [start, start + span]
   double radialStep = 0.25;   ///< pixels between samples along a ray
+  /// An open span (a long-axis view): the endocardium's radius may change by this much from
+  /// one ray to the next within apexJumpDeg of the span's middle (the apex), 1 px elsewhere.
+  double apexJumpPx = 1.0;
+  double apexJumpDeg = 0;
   double maxRadiusMm = 50.0;  ///< search limit from the centre
   double minWallMm = 3.0;     ///< wall thickness limits
   double maxWallMm = 20.0;
