@@ -1,9 +1,9 @@
 #pragma once
 // Endo- and epicardial contours of one short-axis slice frame by dynamic programming on rays
 // from the LV centre (the de-tagged image, pixel units). The endocardium is the bright-to-dark
-// edge around the blood pool (at its half level), the epicardium the strongest edge of either sign beyond it that
-// crosses no bright layer (fat, RV blood) on the way, with
-// the wall thickness kept smooth around the ventricle (shape coupling). When the previous
+// edge around the blood pool (at its half level), the epicardium the strongest edge of either
+// sign beyond it that crosses no bright layer (fat, RV blood) on the way, with the wall
+// thickness kept smooth around the ventricle (shape coupling). When the previous
 // frame's contours are given, the search stays in a band around them (temporal consistency).
 #include "tagmesh/segmentation/Contour2D.h"
 #include "tagmesh/segmentation/FloatImage.h"
