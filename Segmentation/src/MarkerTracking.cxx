@@ -108,6 +108,28 @@ Eigen::Vector2d predictFromNeighbours(const std::vector<TrackedMarker>& markers,
   return count >= 2 ? Eigen::Vector2d(k.start + shift / weight) : k.p;
 }
 
+// Whether p is grid marker k's own crossing as counted from its nearest visible live
+// neighbours (up to three within 2.5 spacings): the tag lines of each family crossed from a
+// neighbour to p must be the difference of their line indices. The majority decides (a
+// neighbour may have slipped itself); with no such neighbour nothing says otherwise.
+bool linesCountedAgree(const std::vector<TrackedMarker>& markers, const TrackedMarker& k, const Eigen::Vector2d& p,
+                       const TagFamilyResponse& a, const TagFamilyResponse& b, double spacing)
+{
+  std::vector<std::pair<double, const TrackedMarker*>> near;
+  for (const TrackedMarker& n : markers)
+    if (n.alive && n.visible && n.kind == "grid" && &n != &k && (n.p - p).norm() <= 2.5 * spacing)
+      near.emplace_back((n.p - p).norm(), &n);
+  std::sort(near.begin(), near.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  int agree = 0, disagree = 0;
+  for (std::size_t m = 0; m < std::min<std::size_t>(3, near.size()); ++m) {
+    const TrackedMarker& n = *near[m].second;
+    const bool same = std::lround(tagLinesCrossed(a, n.p, p)) == k.i - n.i &&
+                      std::lround(tagLinesCrossed(b, n.p, p)) == k.j - n.j;
+    ++(same ? agree : disagree);
+  }
+  return agree >= disagree;
+}
+
 } // namespace
 
 void dropIncoherentMarkers(std::vector<TrackedMarker>& markers, double spacing, double maxDeviation)
@@ -133,7 +155,8 @@ void recoverGridMarkers(std::vector<TrackedMarker>& markers, const TagFamilyResp
       continue;
     const Eigen::Vector2d predicted = predictFromNeighbours(markers, k, spacing);
     Eigen::Vector2d p = predicted;
-    if (!refineTagCrossing(a, b, p) || (p - predicted).norm() > maxMove || !insideMyocardium(endo, epi, p))
+    if (!refineTagCrossing(a, b, p) || (p - predicted).norm() > maxMove || !insideMyocardium(endo, epi, p) ||
+        !linesCountedAgree(markers, k, p, a, b, spacing))
       continue;
     const auto held = [&](const Eigen::Vector2d& q) { return (q - p).norm() < 0.5 * spacing; };
     bool taken = std::any_of(where.begin(), where.end(), held);

@@ -36,6 +36,19 @@ double responseMagnitude(const TagFamilyResponse& r, const Eigen::Vector2d& p)
   return std::hypot(r.imag.sample(p.x(), p.y()), r.real.sample(p.x(), p.y()));
 }
 
+double tagLinesCrossed(const TagFamilyResponse& r, const Eigen::Vector2d& from, const Eigen::Vector2d& to)
+{
+  const double spacing = r.nominal.spacing;
+  const int steps = std::max(1, static_cast<int>(std::ceil((to - from).norm() / (0.2 * spacing))));
+  double total = 0, previous = responsePhase(r, from);
+  for (int s = 1; s <= steps; ++s) {
+    const double now = responsePhase(r, from + (to - from) * (static_cast<double>(s) / steps));
+    total += wrap(now - previous);
+    previous = now;
+  }
+  return total / (2 * M_PI);
+}
+
 bool refineTagCrossing(const TagFamilyResponse& a, const TagFamilyResponse& b, Eigen::Vector2d& p, int iterations)
 {
   for (int it = 0; it < iterations; ++it) {

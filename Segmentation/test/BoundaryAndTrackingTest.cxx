@@ -146,6 +146,8 @@ TEST(MarkerTracking, ALostMarkerComesBackAtTheCrossingItsNeighboursCarryItTo)
                                    Eigen::Vector2d(48, 48)}) {
     TrackedMarker m;
     m.kind = "grid";
+    m.i = static_cast<int>(std::lround(p.y() / spacing)); // the lines of v (family 0), of -u (family 1)
+    m.j = static_cast<int>(std::lround(-p.x() / spacing));
     m.start = p;
     m.p = p + shift;
     markers.push_back(m);
@@ -171,6 +173,46 @@ TEST(MarkerTracking, ALostMarkerComesBackAtTheCrossingItsNeighboursCarryItTo)
   markers.push_back(holder);
   recoverGridMarkers(markers, r[0], r[1], endo, epi, spacing, 0.3 * spacing);
   EXPECT_FALSE(markers[3].alive);
+}
+
+TEST(MarkerTracking, ALostMarkerIsNotBroughtBackOnItsNeighboursCrossing)
+{
+  // A grid of 8 px moved 6 px along u. The lost marker's prediction leans on two markers
+  // outside the wall that stayed at their start (held by tags that do not move with the
+  // heart), so Newton takes it to the crossing 2 px short of its start, the previous line's,
+  // not to its own 6 px on. A visible marker three lines away counts two lines to that
+  // crossing, not three: the marker stays lost.
+  const int n = 96;
+  const double spacing = 8;
+  FloatImage img(n, n);
+  for (int v = 0; v < n; ++v)
+    for (int u = 0; u < n; ++u)
+      img.at(u, v) = static_cast<float>(
+          50 + 100 * std::abs(std::sin(M_PI * v / spacing)) * std::abs(std::sin(M_PI * (u - 6) / spacing)));
+  const auto r = gaborTagResponses(img, {{spacing, 0.0}, {spacing, 90.0}}); // lines of v, of -u
+  auto marker = [](Eigen::Vector2d start, Eigen::Vector2d now, bool visible) {
+    TrackedMarker m;
+    m.kind = "grid";
+    m.i = static_cast<int>(std::lround(start.y() / 8));
+    m.j = static_cast<int>(std::lround(-start.x() / 8));
+    m.start = start;
+    m.p = now;
+    m.visible = visible;
+    return m;
+  };
+  std::vector<TrackedMarker> markers = {
+      marker({48, 48}, {48, 48}, true),  // the lost one (its own crossing is at (54, 48) now)
+      marker({48, 40}, {48, 40}, false), // outside the wall, where the tags stand still
+      marker({48, 56}, {48, 56}, false),
+      marker({24, 48}, {30, 48}, true)}; // followed with the heart
+  markers[0].alive = false;
+  Contour2D endo, epi;
+  for (int k = 0; k < 64; ++k)
+    epi.points.push_back(Eigen::Vector2d(48, 48) +
+                         45 * Eigen::Vector2d(std::cos(2 * M_PI * k / 64), std::sin(2 * M_PI * k / 64)));
+  epi.closed = true;
+  recoverGridMarkers(markers, r[0], r[1], endo, epi, spacing, 0.3 * spacing);
+  EXPECT_FALSE(markers[0].alive) << markers[0].p.transpose();
 }
 
 TEST(MarkerTracking, AMarkerThatSteppedOntoTheNextCrossingIsLostItsNeighboursAreNot)

@@ -105,6 +105,28 @@ TEST(TagCrossings, NewtonFindsTheExactGridCrossings)
   }
 }
 
+TEST(TagCrossings, TheLinesCrossedBetweenTwoCrossingsAreTheirIndexDifference)
+{
+  // A 45/135 degree grid of 5 px: from the crossing at (47.3, 45.6) to the one 3 lines on in
+  // the first family and 2 back in the second, and along a bent path's chord through
+  // non-crossing points. Signed along each family's wave vector.
+  const double s = 5.0;
+  const FloatImage img = gridImage(96, s, 45.0, 135.0, 47.3, 45.6);
+  const auto r = gaborTagResponses(img, {{s, 45.0}, {s, 135.0}});
+  double ku, kv, lu, lv;
+  waveVector({s, 45.0}, ku, kv);
+  waveVector({s, 135.0}, lu, lv);
+  const Eigen::Vector2d k(ku, kv), l(lu, lv);
+  const Eigen::Vector2d from(47.3, 45.6);
+  const Eigen::Vector2d to = from + 3 * s * s * k - 2 * s * s * l; // |k| = 1 / s, k and l orthogonal
+  EXPECT_NEAR(tagLinesCrossed(r[0], from, to), 3.0, 0.02);
+  EXPECT_NEAR(tagLinesCrossed(r[1], from, to), -2.0, 0.02);
+  EXPECT_NEAR(tagLinesCrossed(r[0], to, from), -3.0, 0.02);
+  const Eigen::Vector2d half = from + 0.5 * s * s * k; // half way to the next line of the first family
+  EXPECT_NEAR(tagLinesCrossed(r[0], from, half), 0.5, 0.02);
+  EXPECT_NEAR(tagLinesCrossed(r[1], from, half), 0.0, 0.02);
+}
+
 TEST(TagSuppression, RemovesTheGridAndKeepsTheMean)
 {
   const FloatImage img = gridImage(96, 5.0, 45.0, 135.0, 10, 10);

@@ -54,7 +54,11 @@ void dropIncoherentMarkers(std::vector<TrackedMarker>& markers, double spacing, 
 /// live neighbours within 2.5 `spacing` (Gaussian weights, sigma = spacing), or at its last
 /// position with fewer than two such neighbours, and is taken back where Newton converges
 /// within `maxMove` of that prediction, inside the myocardium, on a crossing that no live
-/// marker holds (none within half a spacing). Call after trackGridMarkers.
+/// marker holds (none within half a spacing), and that is its own as counted from its nearest
+/// visible live neighbours: the tag lines crossed from each (tagLinesCrossed) must be the
+/// difference of their line indices, for the majority of up to three within 2.5 `spacing`
+/// (a prediction can lean on markers outside the wall, held by tags that do not move with the
+/// heart, and land on the next crossing). Call after trackGridMarkers.
 void recoverGridMarkers(std::vector<TrackedMarker>& markers, const TagFamilyResponse& a, const TagFamilyResponse& b,
                         const Contour2D& endo, const Contour2D& epi, double spacing, double maxMove);
 

@@ -18,6 +18,12 @@ double responsePhase(const TagFamilyResponse& r, const Eigen::Vector2d& p);
 /// Magnitude of a family's response at (u, v).
 double responseMagnitude(const TagFamilyResponse& r, const Eigen::Vector2d& p);
 
+/// Tag lines of a family crossed going from `from` to `to` (signed, along the family's wave
+/// vector): its phase unwrapped along the segment in steps of a fifth of its spacing, in
+/// periods. The tissue carries its tag lines, so between two material points the count stays
+/// what it was at end-diastole: an integer from one crossing to another.
+double tagLinesCrossed(const TagFamilyResponse& r, const Eigen::Vector2d& from, const Eigen::Vector2d& to);
+
 /// Moves `p` to the nearest crossing of a tag line of `a` with one of `b`. Returns false when
 /// Newton does not converge within `iterations` (residual above 0.01 rad) or leaves the image.
 bool refineTagCrossing(const TagFamilyResponse& a, const TagFamilyResponse& b, Eigen::Vector2d& p, int iterations = 12);
