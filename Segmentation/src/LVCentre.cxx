@@ -37,8 +37,10 @@ std::vector<cv::Point> inscribedCentres(const cv::Mat& mask, const cv::Mat& labe
 
 constexpr double kLargestPoolMm2 = 8000; // a blood pool larger than this is not one
 
-// The bright round regions of `smooth` above `level`, unsorted.
-std::vector<BloodPoolCandidate> candidatesAbove(const cv::Mat& smooth, double level, double pixelMm)
+// The bright round regions of `smooth` above `level`, unsorted, scored nearer the image
+// centre `mid` higher.
+std::vector<BloodPoolCandidate> candidatesAbove(const cv::Mat& smooth, double level, const Eigen::Vector2d& mid,
+                                                double pixelMm)
 {
   cv::Mat mask = smooth > level;
   cv::Mat labels;
@@ -50,7 +52,6 @@ std::vector<BloodPoolCandidate> candidatesAbove(const cv::Mat& smooth, double le
   std::vector<cv::Vec4i> hierarchy;
   cv::findContours(mask, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
   std::vector<BloodPoolCandidate> out;
-  const Eigen::Vector2d mid(0.5 * (smooth.cols - 1), 0.5 * (smooth.rows - 1));
   const double fov = std::min(smooth.cols, smooth.rows);
   for (std::size_t i = 0; i < contours.size(); ++i) {
     if (hierarchy[i][3] >= 0)
@@ -99,7 +100,7 @@ std::vector<BloodPoolCandidate> bloodPoolCandidates(const FloatImage& detagged, 
   FloatImage bright = smooth;
   for (float& x : bright.data)
     x = std::max(x, static_cast<float>(level));
-  std::vector<BloodPoolCandidate> out = candidatesAbove(s, otsuThreshold(bright, mid, big), pixelMm);
+  std::vector<BloodPoolCandidate> out = candidatesAbove(s, otsuThreshold(bright, mid, big), mid, pixelMm);
   std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.score > b.score; });
   return out;
 }
