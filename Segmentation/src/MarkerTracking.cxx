@@ -155,14 +155,13 @@ void recoverGridMarkers(std::vector<TrackedMarker>& markers, const TagFamilyResp
       continue;
     const Eigen::Vector2d predicted = predictFromNeighbours(markers, k, spacing);
     Eigen::Vector2d p = predicted;
-    if (!refineTagCrossing(a, b, p) || (p - predicted).norm() > maxMove || !insideMyocardium(endo, epi, p) ||
-        !linesCountedAgree(markers, k, p, a, b, spacing))
+    if (!refineTagCrossing(a, b, p) || (p - predicted).norm() > maxMove || !insideMyocardium(endo, epi, p))
       continue;
     const auto held = [&](const Eigen::Vector2d& q) { return (q - p).norm() < 0.5 * spacing; };
     bool taken = std::any_of(where.begin(), where.end(), held);
     for (const TrackedMarker& n : markers)
       taken = taken || (n.alive && n.kind == "grid" && held(n.p));
-    if (taken)
+    if (taken || !linesCountedAgree(markers, k, p, a, b, spacing)) // the phase count last: it samples the most
       continue;
     back.push_back(m);
     where.push_back(p);

@@ -190,11 +190,11 @@ TEST(MarkerTracking, ALostMarkerIsNotBroughtBackOnItsNeighboursCrossing)
       img.at(u, v) = static_cast<float>(
           50 + 100 * std::abs(std::sin(M_PI * v / spacing)) * std::abs(std::sin(M_PI * (u - 6) / spacing)));
   const auto r = gaborTagResponses(img, {{spacing, 0.0}, {spacing, 90.0}}); // lines of v, of -u
-  auto marker = [](Eigen::Vector2d start, Eigen::Vector2d now, bool visible) {
+  auto marker = [spacing](Eigen::Vector2d start, Eigen::Vector2d now, bool visible) {
     TrackedMarker m;
     m.kind = "grid";
-    m.i = static_cast<int>(std::lround(start.y() / 8));
-    m.j = static_cast<int>(std::lround(-start.x() / 8));
+    m.i = static_cast<int>(std::lround(start.y() / spacing));
+    m.j = static_cast<int>(std::lround(-start.x() / spacing));
     m.start = start;
     m.p = now;
     m.visible = visible;

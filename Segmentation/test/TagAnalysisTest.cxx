@@ -108,8 +108,8 @@ TEST(TagCrossings, NewtonFindsTheExactGridCrossings)
 TEST(TagCrossings, TheLinesCrossedBetweenTwoCrossingsAreTheirIndexDifference)
 {
   // A 45/135 degree grid of 5 px: from the crossing at (47.3, 45.6) to the one 3 lines on in
-  // the first family and 2 back in the second, and along a bent path's chord through
-  // non-crossing points. Signed along each family's wave vector.
+  // the first family and 2 back in the second, back again, and to the point half way to the
+  // first family's next line. Signed along each family's wave vector.
   const double s = 5.0;
   const FloatImage img = gridImage(96, s, 45.0, 135.0, 47.3, 45.6);
   const auto r = gaborTagResponses(img, {{s, 45.0}, {s, 135.0}});
