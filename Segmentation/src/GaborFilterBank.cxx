@@ -4,6 +4,9 @@
 #include "tagmesh/segmentation/Error.h"
 
 #include <cmath>
+#if defined(__SSE2__)
+#include <pmmintrin.h>
+#endif
 
 namespace tagmesh {
 
@@ -21,6 +24,15 @@ std::vector<TagFamilyResponse> gaborTagResponses(const FloatImage& image, const 
                   " pixels is below the sampling limit of 2 pixels");
     maxSpacing = std::max(maxSpacing, f.spacing * (1 + o.spacingRange));
   }
+#if defined(__SSE2__)
+  // Beyond a wall the modulation was confined to (WallConfinement.h) the response is all but
+  // zero; subnormal floats there would take the slow path of every operation.
+  struct FlushSubnormals {
+    unsigned int saved = _mm_getcsr();
+    FlushSubnormals() { _mm_setcsr(saved | _MM_FLUSH_ZERO_ON | _MM_DENORMALS_ZERO_ON); }
+    ~FlushSubnormals() { _mm_setcsr(saved); }
+  } flush;
+#endif
   const detail::Spectrum spectrum = detail::forwardSpectrum(image, static_cast<int>(std::ceil(2 * maxSpacing)));
   std::vector<TagFamilyResponse> out;
   for (const TagFamily& nominal : families) {
@@ -50,7 +62,7 @@ std::vector<TagFamilyResponse> gaborTagResponses(const FloatImage& image, const 
           const float* pr = re.ptr<float>(y);
           const float* pi = im.ptr<float>(y);
           for (int x = 0; x < w; ++x) {
-            const float m = std::hypot(pr[x], pi[x]);
+            const float m = std::sqrt(pr[x] * pr[x] + pi[x] * pi[x]); // not hypot: slow on the near-zero response beyond the wall
             if (m > r.magnitude.at(x, y) || (si == 0 && ai == 0)) {
               r.magnitude.at(x, y) = m;
               r.real.at(x, y) = pr[x];

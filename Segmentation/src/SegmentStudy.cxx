@@ -7,8 +7,9 @@
 #include "tagmesh/segmentation/LongAxisBoundary.h"
 #include "tagmesh/segmentation/MarkerTracking.h"
 #include "tagmesh/segmentation/MitralAnnulus.h"
-#include "tagmesh/segmentation/TagSuppression.h"
 #include "tagmesh/segmentation/Median.h"
+#include "tagmesh/segmentation/TagSuppression.h"
+#include "tagmesh/segmentation/WallConfinement.h"
 
 #include <algorithm>
 #include <cmath>
@@ -543,17 +544,21 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       minSpacing = std::min(minSpacing, f.spacing);
     const double maxMove = 0.5 * minSpacing;
     std::vector<TrackedMarker> tracked;
-    bool first = true;
+    bool first = true, resumed = false;
     for (int f : frameOrder(study.endDiastolicFrame, frames)) {
       if (!keep[i][f] || paused[i][f]) { // no myocardium, or unsure of it: its markers wait where they were
+        resumed = !first; // the heart moves on meanwhile
         for (auto& m : tracked)
           m.velocity.setZero();
         first = false;
         continue;
       }
-      const auto responses = gaborTagResponses(tagModulation(frameImage(sl.image, f), detagged[s][f]), fam, o.gabor);
       const Contour2D& endo = bounds[i][f].endo;
       const Contour2D& epi = bounds[i][f].epi;
+      FloatImage modulation = tagModulation(frameImage(sl.image, f), detagged[s][f]);
+      if (!first && o.confineToWall) // at end-diastole the tags outside still line up with the wall's
+        modulation = confinedToWall(modulation, endo, epi);
+      const auto responses = gaborTagResponses(modulation, fam, o.gabor);
       if (first) {
         first = false;
         const Eigen::Vector2d ref = endo.empty() ? bounds[i][f].centre : contourCentroid(endo);
@@ -576,7 +581,9 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
         out.slices[s].markersAtEndDiastole = static_cast<int>(tracked.size());
       } else {
         if (fam.size() >= 2) {
-          trackGridMarkers(tracked, responses[0], responses[1], endo, epi, maxMove);
+          trackGridMarkers(tracked, responses[0], responses[1], endo, epi,
+                           resumed ? o.resumeMove * minSpacing : maxMove);
+          resumed = false;
           if (o.coherenceMove > 0)
             dropIncoherentMarkers(tracked, minSpacing, o.coherenceMove * minSpacing);
           recoverGridMarkers(tracked, responses[0], responses[1], endo, epi, minSpacing, o.recoveryMove * minSpacing);
@@ -594,7 +601,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
         GaborBankOptions narrow = o.gabor;
         narrow.sigmaFactor = o.localisationSigmaFactor;
         narrow.spacingSteps = narrow.angleSteps = 3;
-        const auto fine = gaborTagResponses(tagModulation(frameImage(sl.image, f), detagged[s][f]), fam, narrow);
+        const auto fine = gaborTagResponses(modulation, fam, narrow);
         for (std::size_t k = 0; k < tracked.size(); ++k) {
           Eigen::Vector2d p = tracked[k].p;
           if (tracked[k].alive && tracked[k].kind == "grid" && refineTagCrossing(fine[0], fine[1], p) &&

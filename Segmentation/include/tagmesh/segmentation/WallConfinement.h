@@ -1,0 +1,17 @@
+#pragma once
+// The tag modulation seen by the muscle's crossings only. Near the wall's edges the Gabor
+// window at a crossing reaches over tags that do not move with the heart (the chest wall
+// outside the epicardium, fading tags in the blood): in systole they pull the phase off the
+// muscle's own crossing, and markers within a pixel or two of the edge are lost.
+#include "tagmesh/segmentation/Contour2D.h"
+#include "tagmesh/segmentation/FloatImage.h"
+
+namespace tagmesh {
+
+/// `modulation` with every pixel outside the wall replaced by the mean of the pixels inside
+/// it (so the edge of the wall adds no step of its own). The wall is the pixels whose centres
+/// lie inside the epicardium and outside the endocardium (an empty endocardium: the apical
+/// cap, a solid disc). An empty epicardium returns the image unchanged.
+FloatImage confinedToWall(const FloatImage& modulation, const Contour2D& endo, const Contour2D& epi);
+
+} // namespace tagmesh
