@@ -4,7 +4,8 @@
 #include "tagmesh/segmentation/Error.h"
 
 #include <cmath>
-#if defined(__SSE2__)
+#if defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2)
+#define TAGMESH_FLUSH_SUBNORMALS 1
 #include <pmmintrin.h>
 #endif
 
@@ -24,9 +25,10 @@ std::vector<TagFamilyResponse> gaborTagResponses(const FloatImage& image, const 
                   " pixels is below the sampling limit of 2 pixels");
     maxSpacing = std::max(maxSpacing, f.spacing * (1 + o.spacingRange));
   }
-#if defined(__SSE2__)
-  // Beyond a wall the modulation was confined to (WallConfinement.h) the response is all but
-  // zero; subnormal floats there would take the slow path of every operation.
+#if defined(TAGMESH_FLUSH_SUBNORMALS)
+  // Subnormal floats (the Gaussian's far tail in the frequency domain, the all but zero
+  // response beyond a wall the modulation was confined to: WallConfinement.h) would take the
+  // slow path of every operation.
   struct FlushSubnormals {
     unsigned int saved = _mm_getcsr();
     FlushSubnormals() { _mm_setcsr(saved | _MM_FLUSH_ZERO_ON | _MM_DENORMALS_ZERO_ON); }
@@ -62,7 +64,7 @@ std::vector<TagFamilyResponse> gaborTagResponses(const FloatImage& image, const 
           const float* pr = re.ptr<float>(y);
           const float* pi = im.ptr<float>(y);
           for (int x = 0; x < w; ++x) {
-            const float m = std::sqrt(pr[x] * pr[x] + pi[x] * pi[x]); // not hypot: slow on the near-zero response beyond the wall
+            const float m = std::sqrt(pr[x] * pr[x] + pi[x] * pi[x]); // no overflow to guard against here
             if (m > r.magnitude.at(x, y) || (si == 0 && ai == 0)) {
               r.magnitude.at(x, y) = m;
               r.real.at(x, y) = pr[x];

@@ -10,7 +10,7 @@ namespace {
 
 constexpr int kShift = 4; // sub-pixel bits of the polygon's vertices
 
-// 255 on the pixels whose centres the contour encloses.
+// 255 on the pixels cv::fillPoly fills for the contour: centres inside, and the outline's.
 cv::Mat filled(const Contour2D& c, int w, int h)
 {
   cv::Mat m = cv::Mat::zeros(h, w, CV_8U);

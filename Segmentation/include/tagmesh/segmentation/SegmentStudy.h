@@ -47,10 +47,12 @@ struct SegmentationOptions {
   double coherenceMove = 0.4;              ///< a marker farther than this fraction of the tag spacing
                                            ///< from where its neighbours carry it is lost (0 = off)
   bool confineToWall = true;               ///< after end-diastole the tag modulation outside the wall is
-                                           ///< replaced by its mean inside (tags standing still beyond the
+                                           ///< replaced by its mean inside, for the tracking and the
+                                           ///< localisation banks (tags standing still beyond the
                                            ///< epicardium, fading ones in the blood: WallConfinement.h)
-  double resumeMove = 0.25;                ///< the first frame after frames left out, a marker is lost
-                                           ///< beyond this fraction of the tag spacing from where it waited
+  double resumeMove = 0.25;                ///< the first frame after frames left out, a grid marker is
+                                           ///< lost beyond this fraction of the tag spacing from where it
+                                           ///< waited
   double minWallRatio = 0.75;              ///< a slice whose wall is darker than this fraction of the
                                            ///< study's median wall shows no myocardium (above the base)
   double maxLongAxisOffsetMm = 15;         ///< a long-axis plane farther than this from the LV axis
