@@ -1,24 +1,34 @@
 #include "tagmesh/segmentation/WallConfinement.h"
 
-#include <opencv2/imgproc.hpp>
-
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace tagmesh {
 
 namespace {
 
-constexpr int kShift = 4; // sub-pixel bits of the polygon's vertices
-
-// 255 on the pixels cv::fillPoly fills for the contour: centres inside, and the outline's.
-cv::Mat filled(const Contour2D& c, int w, int h)
+// 1 on the pixels whose centres the contour encloses, by the even-odd rule that
+// insideMyocardium applies (TagCrossings.cxx), a row at a time: along row v, pixel u is inside
+// when an odd number of the edges' crossings of the row lie beyond it.
+std::vector<char> inside(const Contour2D& c, int w, int h)
 {
-  cv::Mat m = cv::Mat::zeros(h, w, CV_8U);
-  std::vector<cv::Point> poly;
-  for (const auto& p : c.points)
-    poly.emplace_back(static_cast<int>(std::lround(p.x() * (1 << kShift))),
-                      static_cast<int>(std::lround(p.y() * (1 << kShift))));
-  cv::fillPoly(m, std::vector<std::vector<cv::Point>>{poly}, 255, cv::LINE_8, kShift);
+  std::vector<char> m(static_cast<std::size_t>(w) * h, 0);
+  const std::size_t n = c.points.size();
+  std::vector<double> xs;
+  for (int v = 0; v < h; ++v) {
+    xs.clear();
+    for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+      const auto& a = c.points[i];
+      const auto& b = c.points[j];
+      if ((a.y() > v) != (b.y() > v))
+        xs.push_back((b.x() - a.x()) * (v - a.y()) / (b.y() - a.y()) + a.x());
+    }
+    std::sort(xs.begin(), xs.end());
+    for (std::size_t k = 0; k + 1 < xs.size(); k += 2) // u in [xs[k], xs[k + 1])
+      for (int u = std::max(0, static_cast<int>(std::ceil(xs[k]))); u < w && u < xs[k + 1]; ++u)
+        m[static_cast<std::size_t>(v) * w + u] = 1;
+  }
   return m;
 }
 
@@ -29,25 +39,26 @@ FloatImage confinedToWall(const FloatImage& modulation, const Contour2D& endo, c
   if (epi.empty())
     return modulation;
   const int w = modulation.columns, h = modulation.rows;
-  cv::Mat wall = filled(epi, w, h);
-  if (!endo.empty())
-    wall.setTo(0, filled(endo, w, h));
+  std::vector<char> wall = inside(epi, w, h);
+  if (!endo.empty()) {
+    const std::vector<char> cavity = inside(endo, w, h);
+    for (std::size_t k = 0; k < wall.size(); ++k)
+      wall[k] = wall[k] && !cavity[k];
+  }
   double sum = 0;
-  std::size_t n = 0;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      if (wall.at<unsigned char>(y, x)) {
-        sum += modulation.at(x, y);
-        ++n;
-      }
-  if (n == 0)
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < wall.size(); ++k)
+    if (wall[k]) {
+      sum += modulation.data[k];
+      ++count;
+    }
+  if (count == 0)
     return modulation;
   FloatImage out = modulation;
-  const float mean = static_cast<float>(sum / n);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      if (!wall.at<unsigned char>(y, x))
-        out.at(x, y) = mean;
+  const float mean = static_cast<float>(sum / count);
+  for (std::size_t k = 0; k < wall.size(); ++k)
+    if (!wall[k])
+      out.data[k] = mean;
   return out;
 }
 

@@ -97,6 +97,31 @@ TEST(WallConfinement, CrossingsNearTheEpicardiumAreFoundWhereTheMovedWallPutThem
   ASSERT_NEAR((edge - c).norm(), 23.4, 0.2);
   EXPECT_LT(offBy(confined, deep), 0.1);
   EXPECT_GT(offBy(open, deep), 0.2); // what the confinement is for
-  EXPECT_LT(offBy(confined, edge), 0.5);
+  EXPECT_LT(offBy(confined, edge), 0.6);
   EXPECT_FALSE(std::isfinite(offBy(open, edge)));
+}
+
+TEST(WallConfinement, TheWallIsThePixelsTheMarkersInsideTestPutsInIt)
+{
+  // An oval epicardium and an off-centre endocardium with vertices between pixel centres:
+  // every pixel is kept exactly when insideMyocardium says its centre is in the wall.
+  const int n = 48;
+  FloatImage img(n, n);
+  for (std::size_t k = 0; k < img.data.size(); ++k)
+    img.data[k] = static_cast<float>(k % 7); // no pixel equals the mean by chance (it is not whole)
+  Contour2D endo, epi;
+  for (int k = 0; k < 37; ++k) {
+    const double a = 2 * M_PI * k / 37;
+    epi.points.emplace_back(24.3 + 17.7 * std::cos(a), 23.6 + 13.2 * std::sin(a));
+    endo.points.emplace_back(25.1 + 7.4 * std::cos(a), 22.9 + 6.1 * std::sin(a));
+  }
+  const FloatImage out = confinedToWall(img, endo, epi);
+  int wall = 0;
+  for (int v = 0; v < n; ++v)
+    for (int u = 0; u < n; ++u) {
+      const bool in = insideMyocardium(endo, epi, Eigen::Vector2d(u, v));
+      wall += in;
+      EXPECT_EQ(out.at(u, v) == img.at(u, v), in) << u << "," << v;
+    }
+  EXPECT_GT(wall, 400);
 }

@@ -9,12 +9,10 @@
 namespace tagmesh {
 
 /// `modulation` with every pixel outside the wall replaced by the mean of the pixels inside
-/// it (so the edge of the wall adds no step of its own). The wall is the pixels OpenCV fills
-/// for the epicardium (centres inside it, and those its outline passes through: up to about
-/// 0.8 px beyond) less those it fills for the endocardium, so it lies up to half a pixel or so
-/// outwards of the contours' own inside test; that is the wall the sweep measured. An empty
-/// endocardium keeps the whole disc (the apical cap); an empty epicardium, or no pixel in the
-/// wall, returns the image unchanged.
+/// it (so the edge of the wall adds no step of its own). The wall is the pixels whose centres
+/// lie inside the epicardium and outside the endocardium, as insideMyocardium (TagCrossings.h)
+/// decides for the markers. An empty endocardium keeps the whole disc (the apical cap); an
+/// empty epicardium, or no pixel in the wall, returns the image unchanged.
 FloatImage confinedToWall(const FloatImage& modulation, const Contour2D& endo, const Contour2D& epi);
 
 } // namespace tagmesh
