@@ -195,6 +195,28 @@ void leaveOutAboveAnnulus(const Study& study, const std::vector<std::size_t>& sa
   }
 }
 
+// With fewer than three SA slices to compare, a wall darker than this fraction of its
+// brightest since end-diastole (tag fading only brightens tissue) has passed the base. After
+// the long-axis views, which take their LV axis from these frames. On the sweep's 50 studies
+// no frame the truth has the LV in fell under 0.8 of it; 60 % of the basal frames it has not did.
+void leaveOutDarkenedWalls(const std::vector<std::vector<ShortAxisBoundary>>& bounds, const std::vector<std::size_t>& sa,
+                           int ed, const std::vector<std::map<int, ShortAxisBoundary>>& given, double ratio,
+                           std::vector<std::vector<bool>>& keep, StudySegmentation& out)
+{
+  for (std::size_t i = 0; i < sa.size(); ++i) {
+    const int frames = static_cast<int>(bounds[i].size());
+    double brightest = 0;
+    for (int k = 0; k < frames; ++k) {
+      const int f = (ed + k) % frames;
+      brightest = std::max(brightest, bounds[i][f].wallLevel);
+      if (keep[i][f] && !given[i].count(f) && bounds[i][f].wallLevel < ratio * brightest) {
+        keep[i][f] = false;
+        ++out.slices[sa[i]].leftOut[kAboveBase];
+      }
+    }
+  }
+}
+
 // " (SA01: reason; ...)": why each slice was left out, for the one-line error.
 std::string leftOutSummary(const std::vector<SliceSegmentationReport>& slices)
 {
@@ -369,19 +391,24 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     if (centres[i])
       bloodAtEd.push_back(bounds[i][ed].bloodLevel);
   const double typicalBloodAtEd = median(bloodAtEd);
+  // A wall darkening against the other slices' change since end-diastole (tag fading and coil
+  // bias cancel, flowing blood does not enter): a basal slice passing the base.
+  auto wallChange = [&](std::size_t i, int f) { return bounds[i][f].wallLevel / std::max(1e-9, bounds[i][ed].wallLevel); };
   for (int f = 0; f < frames; ++f) {
-    std::vector<double> levels, blood;
+    std::vector<double> levels, blood, changes;
     for (std::size_t i = 0; i < sa.size(); ++i)
       if (centres[i]) {
         levels.push_back(bounds[i][f].wallLevel / std::max(1e-9, bounds[i][f].bloodLevel));
         blood.push_back(bounds[i][f].bloodLevel);
+        changes.push_back(wallChange(i, f));
       }
-    const double typical = median(levels), typicalBlood = median(blood);
+    const double typical = median(levels), typicalBlood = median(blood), typicalChange = median(changes);
     std::vector<const char*> reasons(sa.size(), nullptr);
     std::vector<bool> dim(sa.size(), false); // wall or pool darker than the other slices'
     for (std::size_t i = 0; i < sa.size(); ++i) {
       const double level = bounds[i][f].wallLevel / std::max(1e-9, bounds[i][f].bloodLevel);
-      const bool darkWall = levels.size() >= 3 && level < o.minWallRatio * typical;
+      const bool darkWall = levels.size() >= 3 && (level < o.minWallRatio * typical ||
+                                                   wallChange(i, f) < o.minWallChangeRatio * typicalChange);
       const bool darkPool = blood.size() >= 3 && bounds[i][f].bloodLevel < o.minBloodRatio * typicalBlood;
       dim[i] = darkWall || darkPool;
       const char*& reason = reasons[i];
@@ -514,6 +541,8 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     }
   }
   leaveOutAboveAnnulus(study, sa, ed, stackOrder, given, annulus, keep, out);
+  if (std::count_if(centres.begin(), centres.end(), [](const auto& c) { return c.has_value(); }) < 3)
+    leaveOutDarkenedWalls(bounds, sa, ed, given, o.minWallChangeRatio, keep, out);
   // The SA contours of the frames kept, ahead of the long-axis ones.
   std::vector<ContourPoint> saContours;
   for (int f = 0; f < frames; ++f)

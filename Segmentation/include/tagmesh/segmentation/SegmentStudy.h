@@ -55,6 +55,10 @@ struct SegmentationOptions {
                                            ///< waited
   double minWallRatio = 0.75;              ///< a slice whose wall is darker than this fraction of the
                                            ///< study's median wall shows no myocardium (above the base)
+  double minWallChangeRatio = 0.8;         ///< a slice whose wall level, as a fraction of its own at
+                                           ///< end-diastole, falls under this fraction of the study's
+                                           ///< median such change has passed the base (the phantom's
+                                           ///< slab half past it shows 0.81 of its wall's level)
   double maxLongAxisOffsetMm = 15;         ///< a long-axis plane farther than this from the LV axis
                                            ///< (an RV view) is left out
   double minBloodRatio = 0.7;              ///< a slice whose "pool" is darker than this fraction of the
