@@ -159,6 +159,57 @@ void keepBetweenLVSlices(std::vector<const char*>& reasons, const std::vector<st
       reasons[order[k]] = nullptr;
 }
 
+// Each SA slice's wall level as a fraction of its own at end-diastole, over the median of
+// that fraction across the slices at the frame: tag fading and coil bias cancel in it and
+// flowing blood does not enter it; under 1 where a basal slice is passing the base. Empty
+// with fewer than three slices to take the median of.
+std::vector<std::vector<double>> wallChangeAgainstTheStudy(const std::vector<std::vector<ShortAxisBoundary>>& bounds,
+                                                           const std::vector<std::optional<Eigen::Vector2d>>& centres,
+                                                           int ed)
+{
+  if (std::count_if(centres.begin(), centres.end(), [](const auto& c) { return c.has_value(); }) < 3)
+    return {};
+  const std::size_t n = bounds.size();
+  const int frames = static_cast<int>(bounds.front().size());
+  std::vector<std::vector<double>> out(n, std::vector<double>(frames, 1.0));
+  for (int f = 0; f < frames; ++f) {
+    std::vector<double> change;
+    for (std::size_t i = 0; i < n; ++i)
+      if (centres[i]) {
+        out[i][f] = bounds[i][f].wallLevel / std::max(1e-9, bounds[i][ed].wallLevel);
+        change.push_back(out[i][f]);
+      }
+    const double typical = std::max(1e-9, median(change));
+    for (std::size_t i = 0; i < n; ++i)
+      out[i][f] /= typical;
+  }
+  return out;
+}
+
+// Each SA slice frame whose wall/blood ratio is under `ratio` of the median across the slices
+// at that frame (a wall darker than the others': no myocardium). Empty with fewer than three.
+std::vector<std::vector<bool>> wallDarkerThanTheStudys(const std::vector<std::vector<ShortAxisBoundary>>& bounds,
+                                                       const std::vector<std::optional<Eigen::Vector2d>>& centres,
+                                                       double ratio)
+{
+  if (std::count_if(centres.begin(), centres.end(), [](const auto& c) { return c.has_value(); }) < 3)
+    return {};
+  const std::size_t n = bounds.size();
+  const int frames = static_cast<int>(bounds.front().size());
+  auto level = [&](std::size_t i, int f) { return bounds[i][f].wallLevel / std::max(1e-9, bounds[i][f].bloodLevel); };
+  std::vector<std::vector<bool>> out(n, std::vector<bool>(frames, false));
+  for (int f = 0; f < frames; ++f) {
+    std::vector<double> levels;
+    for (std::size_t i = 0; i < n; ++i)
+      if (centres[i])
+        levels.push_back(level(i, f));
+    const double typical = median(levels);
+    for (std::size_t i = 0; i < n; ++i)
+      out[i][f] = centres[i] && level(i, f) < ratio * typical;
+  }
+  return out;
+}
+
 // SA slice frames that the long-axis views' annulus lies more than half a slice thickness
 // beyond are above the base: they are not kept (not between two LV slices, not drawn by
 // the user). On 24 systolic frames of a basal slice over AV-groove fat the annulus
@@ -169,7 +220,8 @@ void keepBetweenLVSlices(std::vector<const char*>& reasons, const std::vector<st
 void leaveOutAboveAnnulus(const Study& study, const std::vector<std::size_t>& sa, int ed,
                           const std::vector<std::size_t>& stackOrder,
                           const std::vector<std::map<int, ShortAxisBoundary>>& given,
-                          const std::vector<AnnulusFrame>& annulus, std::vector<std::vector<bool>>& keep,
+                          const std::vector<AnnulusFrame>& annulus,
+                          const std::vector<std::vector<bool>>& confirmed, std::vector<std::vector<bool>>& keep,
                           StudySegmentation& out)
 {
   const int frames = static_cast<int>(annulus.size());
@@ -184,7 +236,8 @@ void leaveOutAboveAnnulus(const Study& study, const std::vector<std::size_t>& sa
     for (std::size_t i = 0; i < sa.size(); ++i)
       if (!keep[i][f])
         reasons[i] = kNoSeed; // any reason: not a slice that shows the LV
-      else if (!given[i].count(f) && depth[i][f] > 0.5 * study.slices[sa[i]].image.geometry.thickness)
+      else if (!given[i].count(f) && depth[i][f] > 0.5 * study.slices[sa[i]].image.geometry.thickness &&
+               (confirmed.empty() || confirmed[i][f]))
         reasons[i] = kAboveBase;
     keepBetweenLVSlices(reasons, stackOrder);
     for (std::size_t i = 0; i < sa.size(); ++i)
@@ -391,24 +444,27 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     if (centres[i])
       bloodAtEd.push_back(bounds[i][ed].bloodLevel);
   const double typicalBloodAtEd = median(bloodAtEd);
-  // A wall darkening against the other slices' change since end-diastole (tag fading and coil
-  // bias cancel, flowing blood does not enter): a basal slice passing the base.
-  auto wallChange = [&](std::size_t i, int f) { return bounds[i][f].wallLevel / std::max(1e-9, bounds[i][ed].wallLevel); };
+  const std::vector<std::vector<double>> darkening = wallChangeAgainstTheStudy(bounds, centres, ed);
+  const std::vector<std::vector<bool>> darkerWall = wallDarkerThanTheStudys(bounds, centres, o.minWallRatio);
+  // The wall/blood ratio alone takes a small heart's basal slices for walls past the base (its
+  // apical pools blur darker and raise the median), so later frames need the wall itself to
+  // have darkened too; not at end-diastole, nor on a slice dark then (no level to judge by:
+  // an apical slice whose tagged cavity hid at end-diastole, its "wall" the lung around it).
+  std::vector<std::vector<bool>> confirmed(darkening.size(), std::vector<bool>(frames, true));
+  for (std::size_t i = 0; i < darkening.size(); ++i)
+    for (int f = 0; f < frames; ++f)
+      confirmed[i][f] = f == ed || darkerWall[i][ed] || darkening[i][f] < o.confirmWallChangeRatio;
   for (int f = 0; f < frames; ++f) {
-    std::vector<double> levels, blood, changes;
+    std::vector<double> blood;
     for (std::size_t i = 0; i < sa.size(); ++i)
-      if (centres[i]) {
-        levels.push_back(bounds[i][f].wallLevel / std::max(1e-9, bounds[i][f].bloodLevel));
+      if (centres[i])
         blood.push_back(bounds[i][f].bloodLevel);
-        changes.push_back(wallChange(i, f));
-      }
-    const double typical = median(levels), typicalBlood = median(blood), typicalChange = median(changes);
+    const double typicalBlood = median(blood);
     std::vector<const char*> reasons(sa.size(), nullptr);
     std::vector<bool> dim(sa.size(), false); // wall or pool darker than the other slices'
     for (std::size_t i = 0; i < sa.size(); ++i) {
-      const double level = bounds[i][f].wallLevel / std::max(1e-9, bounds[i][f].bloodLevel);
-      const bool darkWall = levels.size() >= 3 && (level < o.minWallRatio * typical ||
-                                                   wallChange(i, f) < o.minWallChangeRatio * typicalChange);
+      const bool darkWall = !darkening.empty() && (darkening[i][f] < o.minWallChangeRatio ||
+                                                   (darkerWall[i][f] && confirmed[i][f]));
       const bool darkPool = blood.size() >= 3 && bounds[i][f].bloodLevel < o.minBloodRatio * typicalBlood;
       dim[i] = darkWall || darkPool;
       const char*& reason = reasons[i];
@@ -540,7 +596,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       keepFrame(f, b, lvAxis);
     }
   }
-  leaveOutAboveAnnulus(study, sa, ed, stackOrder, given, annulus, keep, out);
+  leaveOutAboveAnnulus(study, sa, ed, stackOrder, given, annulus, confirmed, keep, out);
   if (std::count_if(centres.begin(), centres.end(), [](const auto& c) { return c.has_value(); }) < 3)
     leaveOutDarkenedWalls(bounds, sa, ed, given, o.minWallChangeRatio, keep, out);
   // The SA contours of the frames kept, ahead of the long-axis ones.

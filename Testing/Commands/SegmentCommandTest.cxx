@@ -444,3 +444,29 @@ TEST(SegmentCommand, AFaintCineLongAxisEpicardiumIsNotTheCavityEdgesTail)
     EXPECT_GE(scored, 2) << "seed " << seed;
   }
 }
+
+TEST(SegmentCommand, BasalFramesWhoseWallHasNotDarkenedAreKept)
+{
+  // A small heart's apical pools blur darker, raising the study's wall/blood median, and the
+  // long-axis views' annulus is a few mm off with misregistration: either alone took basal
+  // frames out that the truth has the LV in (sweep variant 30: SA02 and SA03 at end-systole;
+  // variant 11, untagged at SNR 6: SA01 at frame 4). The wall's own level had not darkened.
+  const std::vector<std::pair<std::string, std::set<std::string>>> variants = {
+      {"--seed 6712 --snr 26.587 --sa-slices 8 --la-slices 3 --frames 12 --pixel-size 1.932 --matrix 216 208"
+       " --tag-spacing 5.627 --tag-angle 6.115 --misregistration 2.074 --coil-bias 0.102 --epicardial-fat 3.798"
+       " --base-descent 10.234 --blood-washout-frames 2 --papillary --small-heart",
+       {"SA02", "SA03", "SA04", "SA05", "SA06", "SA07"}},
+      {"--seed 55661 --snr 6.121 --sa-slices 3 --la-slices 1 --frames 25 --pixel-size 1.347 --matrix 162 162"
+       " --no-tags",
+       {"SA01", "SA02", "SA03"}}};
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    int scored = 0;
+    for (const ContourAgreement& a : phantomContourAgreement(
+             test::tempDir("segment-basal-kept-" + std::to_string(v)), variants[v].first))
+      if (a.inReference && variants[v].second.count(a.slice)) {
+        ++scored;
+        EXPECT_TRUE(a.inResult) << "variant " << v << " " << a.slice << " frame " << a.frame << " was left out";
+      }
+    EXPECT_GE(scored, 40) << "variant " << v;
+  }
+}

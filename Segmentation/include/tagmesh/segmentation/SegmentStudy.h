@@ -59,6 +59,10 @@ struct SegmentationOptions {
                                            ///< end-diastole, falls under this fraction of the study's
                                            ///< median such change has passed the base (the phantom's
                                            ///< slab half past it shows 0.81 of its wall's level)
+  double confirmWallChangeRatio = 0.9;     ///< with three slices or more, the wall/blood ratio above
+                                           ///< and the long-axis views' annulus leave a frame out only
+                                           ///< when its wall change (as above) is under this too (a
+                                           ///< slab a quarter past the base: 0.91 in the phantom)
   double maxLongAxisOffsetMm = 15;         ///< a long-axis plane farther than this from the LV axis
                                            ///< (an RV view) is left out
   double minBloodRatio = 0.7;              ///< a slice whose "pool" is darker than this fraction of the
