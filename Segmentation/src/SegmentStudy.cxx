@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 
 namespace tagmesh {
@@ -159,53 +160,23 @@ void keepBetweenLVSlices(std::vector<const char*>& reasons, const std::vector<st
       reasons[order[k]] = nullptr;
 }
 
-// Each SA slice's wall level as a fraction of its own at end-diastole, over the median of
-// that fraction across the slices at the frame: tag fading and coil bias cancel in it and
-// flowing blood does not enter it; under 1 where a basal slice is passing the base. Empty
-// with fewer than three slices to take the median of.
-std::vector<std::vector<double>> wallChangeAgainstTheStudy(const std::vector<std::vector<ShortAxisBoundary>>& bounds,
-                                                           const std::vector<std::optional<Eigen::Vector2d>>& centres,
-                                                           int ed)
+// value(i, f) of each SA slice frame over the median of the values of the slices with a
+// centre at that frame. Empty with fewer than three such slices.
+std::vector<std::vector<double>> againstTheStudy(std::size_t slices, int frames,
+                                                 const std::vector<std::optional<Eigen::Vector2d>>& centres,
+                                                 const std::function<double(std::size_t, int)>& value)
 {
   if (std::count_if(centres.begin(), centres.end(), [](const auto& c) { return c.has_value(); }) < 3)
     return {};
-  const std::size_t n = bounds.size();
-  const int frames = static_cast<int>(bounds.front().size());
-  std::vector<std::vector<double>> out(n, std::vector<double>(frames, 1.0));
+  std::vector<std::vector<double>> out(slices, std::vector<double>(frames, 1.0));
   for (int f = 0; f < frames; ++f) {
-    std::vector<double> change;
-    for (std::size_t i = 0; i < n; ++i)
-      if (centres[i]) {
-        out[i][f] = bounds[i][f].wallLevel / std::max(1e-9, bounds[i][ed].wallLevel);
-        change.push_back(out[i][f]);
-      }
-    const double typical = std::max(1e-9, median(change));
-    for (std::size_t i = 0; i < n; ++i)
-      out[i][f] /= typical;
-  }
-  return out;
-}
-
-// Each SA slice frame whose wall/blood ratio is under `ratio` of the median across the slices
-// at that frame (a wall darker than the others': no myocardium). Empty with fewer than three.
-std::vector<std::vector<bool>> wallDarkerThanTheStudys(const std::vector<std::vector<ShortAxisBoundary>>& bounds,
-                                                       const std::vector<std::optional<Eigen::Vector2d>>& centres,
-                                                       double ratio)
-{
-  if (std::count_if(centres.begin(), centres.end(), [](const auto& c) { return c.has_value(); }) < 3)
-    return {};
-  const std::size_t n = bounds.size();
-  const int frames = static_cast<int>(bounds.front().size());
-  auto level = [&](std::size_t i, int f) { return bounds[i][f].wallLevel / std::max(1e-9, bounds[i][f].bloodLevel); };
-  std::vector<std::vector<bool>> out(n, std::vector<bool>(frames, false));
-  for (int f = 0; f < frames; ++f) {
-    std::vector<double> levels;
-    for (std::size_t i = 0; i < n; ++i)
+    std::vector<double> values;
+    for (std::size_t i = 0; i < slices; ++i)
       if (centres[i])
-        levels.push_back(level(i, f));
-    const double typical = median(levels);
-    for (std::size_t i = 0; i < n; ++i)
-      out[i][f] = centres[i] && level(i, f) < ratio * typical;
+        values.push_back(out[i][f] = value(i, f));
+    const double typical = std::max(1e-9, median(values));
+    for (std::size_t i = 0; i < slices; ++i)
+      out[i][f] = centres[i] ? out[i][f] / typical : 1.0;
   }
   return out;
 }
@@ -444,8 +415,16 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     if (centres[i])
       bloodAtEd.push_back(bounds[i][ed].bloodLevel);
   const double typicalBloodAtEd = median(bloodAtEd);
-  const std::vector<std::vector<double>> darkening = wallChangeAgainstTheStudy(bounds, centres, ed);
-  const std::vector<std::vector<bool>> darkerWall = wallDarkerThanTheStudys(bounds, centres, o.minWallRatio);
+  // The wall's level as a fraction of its own at end-diastole, against the other slices' (tag
+  // fading and coil bias cancel, flowing blood does not enter): under 1 where a basal slice is
+  // passing the base. And the wall/blood ratio against theirs: a wall darker than the others'.
+  const std::vector<std::vector<double>> darkening = againstTheStudy(sa.size(), frames, centres, [&](std::size_t i, int f) {
+    return bounds[i][f].wallLevel / std::max(1e-9, bounds[i][ed].wallLevel);
+  });
+  const std::vector<std::vector<double>> wallBlood = againstTheStudy(sa.size(), frames, centres, [&](std::size_t i, int f) {
+    return bounds[i][f].wallLevel / std::max(1e-9, bounds[i][f].bloodLevel);
+  });
+  auto darkerWall = [&](std::size_t i, int f) { return wallBlood[i][f] < o.minWallRatio; };
   // The wall/blood ratio alone takes a small heart's basal slices for walls past the base (its
   // apical pools blur darker and raise the median), so later frames need the wall itself to
   // have darkened too; not at end-diastole, nor on a slice dark then (no level to judge by:
@@ -453,7 +432,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
   std::vector<std::vector<bool>> confirmed(darkening.size(), std::vector<bool>(frames, true));
   for (std::size_t i = 0; i < darkening.size(); ++i)
     for (int f = 0; f < frames; ++f)
-      confirmed[i][f] = f == ed || darkerWall[i][ed] || darkening[i][f] < o.confirmWallChangeRatio;
+      confirmed[i][f] = f == ed || darkerWall(i, ed) || darkening[i][f] < o.confirmWallChangeRatio;
   for (int f = 0; f < frames; ++f) {
     std::vector<double> blood;
     for (std::size_t i = 0; i < sa.size(); ++i)
@@ -464,7 +443,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     std::vector<bool> dim(sa.size(), false); // wall or pool darker than the other slices'
     for (std::size_t i = 0; i < sa.size(); ++i) {
       const bool darkWall = !darkening.empty() && (darkening[i][f] < o.minWallChangeRatio ||
-                                                   (darkerWall[i][f] && confirmed[i][f]));
+                                                   (darkerWall(i, f) && confirmed[i][f]));
       const bool darkPool = blood.size() >= 3 && bounds[i][f].bloodLevel < o.minBloodRatio * typicalBlood;
       dim[i] = darkWall || darkPool;
       const char*& reason = reasons[i];
