@@ -156,6 +156,11 @@ void addFitCommand(CLI::App& app, const GlobalOptions& global)
       ->capture_default_str();
   cmd->add_flag("--no-slice-correction", a->noSliceCorrection,
                 "Fit the slices where they are (no breath-hold shift estimated from the SA-LA crossings)");
+  cmd->add_option("--realign-rounds", a->request.realignment.maxRounds,
+                  "Rounds refining the breath-hold shifts against the fit when the crossings saw misregistration "
+                  "(0: the crossings' shifts alone)")
+      ->check(CLI::Range(0, 20))
+      ->capture_default_str();
   cmd->add_flag("--no-sliding", a->noSliding, "Keep the model landmarks where the pairing put them (no sliding before LSD)");
   cmd->add_option("--contour-rounds", a->request.fit.contours.rounds,
                   "Rounds of LSD pulling the surface's cuts by the slice planes onto the contours (0: off)")

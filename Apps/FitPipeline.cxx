@@ -1,5 +1,6 @@
 #include "FitPipeline.h"
 #include "SliceFit.h"
+#include "SliceRealignment.h"
 #include "CrossValidation.h"
 #include "SliceConfidenceJson.h"
 #include "HtmlReport.h"
@@ -83,6 +84,23 @@ nlohmann::json sliceCorrectionJson(const SliceAlignment& a)
   if (!a.skipped.empty())
     j["skipped"] = a.skipped;
   return j;
+}
+
+// The realignment's moves added to the crossings' shifts, and its rounds.
+void addRealignment(nlohmann::json& correction, const SliceRealignment& ra)
+{
+  double largest = 0;
+  for (auto& e : correction["slices"]) {
+    const auto it = ra.shifts.find(e["slice"].get<std::string>());
+    Eigen::Vector3d x(e["shift_mm"][0], e["shift_mm"][1], e["shift_mm"][2]);
+    if (it != ra.shifts.end())
+      x += it->second;
+    e["shift_mm"] = {x.x(), x.y(), x.z()};
+    e["length_mm"] = x.norm();
+    largest = std::max(largest, x.norm());
+  }
+  correction["largest_shift_mm"] = largest;
+  correction["realignment"] = {{"rounds", ra.rounds}, {"last_largest_move_mm", ra.lastLargestMm}};
 }
 
 double since(std::chrono::steady_clock::time_point t0)
@@ -305,6 +323,24 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   }
   const double contoursSeconds = since(t); // smoothing and slice correction
   const PreparedModel prepared = prepareSurfaceFit(model, r.fit);
+  if (r.sliceCorrection && summary.contains("slice_correction")) {
+    const nlohmann::json& sc = summary["slice_correction"];
+    const bool misregistered = sc["method"] == "crossings" &&
+                               sc["rms_before_mm"].get<double>() - sc["rms_after_mm"].get<double>() >=
+                                   r.realignment.minCrossingGainMm;
+    if (misregistered && r.realignment.maxRounds > 0) {
+      report(0.72, "slice realignment");
+      const auto t0 = std::chrono::steady_clock::now();
+      const SliceRealignment ra = realignToFit(slices, prepared, request, r.realignment);
+      seconds["realignment"] = since(t0);
+      SliceAlignment moved;
+      for (const auto& [slice, shift] : ra.shifts)
+        moved.shifts.push_back({slice, shift, 0});
+      slices = ra.slices;
+      reference = shiftSlices(reference, moved);
+      addRealignment(summary["slice_correction"], ra);
+    }
+  }
   report(0.75, "deformation");
   const SliceFit sf = fitSlices(slices, prepared, request);
   const LandmarkSet& lm = sf.landmarks;

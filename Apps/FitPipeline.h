@@ -23,6 +23,19 @@
 
 namespace tagmesh::app {
 
+/// The breath-hold shifts refined against the fit (SliceRealignment.h).
+struct SliceRealignmentOptions {
+  int maxRounds = 6;        ///< 0: off
+  double stopMm = 0.05;     ///< stop once no slice moves farther in a round
+  /// Only when the crossings saw misregistration: their rms distance fell by at least this
+  /// (a study without breath-hold shifts keeps its fit; its offsets are the model's shape).
+  double minCrossingGainMm = 0.5;
+  int minPairs = 10;        ///< a slice with fewer cut points paired is not moved
+  /// mm a slice may move in all from the crossings' shift (on the defect sweep's subjects at
+  /// most 1.1): a model unlike the subject must not drag slices along its own shape.
+  double maxMoveMm = 2.0;
+};
+
 struct FitRequest {
   std::filesystem::path study;    ///< a study to segment, or empty when `contours` is given
   std::filesystem::path contours; ///< contours.csv (or a mapped table) instead of a study
@@ -54,6 +67,8 @@ struct FitRequest {
   /// contours (SliceAlignment.h); the shifts go into the summary.
   bool sliceCorrection = true;
   SliceAlignmentOptions alignment;
+  /// Then, when the crossings saw misregistration, rounds of fit and move.
+  SliceRealignmentOptions realignment;
   /// Landmarks held softly by default: LSD and pass 2 weigh each landmark 0.3 against the
   /// shape's 1 per vertex, so that a few millimetres of disagreement between slices (drawing
   /// noise, what the slice correction leaves) bend the surface smoothly instead of into

@@ -117,7 +117,11 @@ void writeHtmlReport(const ReportContent& c, const std::filesystem::path& html)
                    "rms before / after (mm)"
                  : "slice shifts (breath-hold correction): largest; SA-LA crossings rms before / after (mm)",
              number(c["largest_shift_mm"], 2) + "; " + number(c["rms_before_mm"], 2) + " / " +
-                 number(c["rms_after_mm"], 2));
+                 number(c["rms_after_mm"], 2) +
+                 (c.contains("realignment")
+                      ? "; refined against the fit in " + std::to_string(c["realignment"]["rounds"].get<int>()) +
+                            " rounds"
+                      : std::string()));
   }
   h << row("folds of the fitted surface (self-intersecting / flipped triangles), landmark weight",
            std::to_string(s["folds"]["fitted"]["self_intersecting_triangles"].get<int>()) + " / " +

@@ -34,23 +34,6 @@ Eigen::MatrixX3d longAxisBaseEnds(const LandmarkSet& lm)
   return E;
 }
 
-/// The slices' contours with their planes, for contour attraction and its measure.
-std::vector<PlaneContours> toPlaneContours(const std::vector<SliceContours>& slices)
-{
-  std::vector<PlaneContours> out;
-  for (const SliceContours& s : slices) {
-    PlaneContours p;
-    p.slice = s.slice;
-    p.plane.point = s.planePoint;
-    p.plane.normal = s.normal;
-    p.endo = s.endo;
-    p.epi = s.epi;
-    p.closed = s.closed();
-    out.push_back(std::move(p));
-  }
-  return out;
-}
-
 /// Pairs that contradict a nearer one (SA and LA samples where the contours cross) are left
 /// out of the fit and of TPS; returns their list.
 nlohmann::json leaveOutContradictions(LandmarkSet& lm, double edge)
@@ -73,6 +56,22 @@ nlohmann::json leaveOutContradictions(LandmarkSet& lm, double edge)
 }
 
 } // namespace
+
+std::vector<PlaneContours> toPlaneContours(const std::vector<SliceContours>& slices)
+{
+  std::vector<PlaneContours> out;
+  for (const SliceContours& s : slices) {
+    PlaneContours p;
+    p.slice = s.slice;
+    p.plane.point = s.planePoint;
+    p.plane.normal = s.normal;
+    p.endo = s.endo;
+    p.epi = s.epi;
+    p.closed = s.closed();
+    out.push_back(std::move(p));
+  }
+  return out;
+}
 
 SliceFit fitSlices(const std::vector<SliceContours>& slices, const PreparedModel& prepared, const FitRequest& r)
 {

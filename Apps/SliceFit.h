@@ -26,6 +26,9 @@ struct SliceFit {
   double secondsLandmarks = 0;
 };
 
+/// The slices' contours with their planes, for contour attraction and its measure.
+std::vector<PlaneContours> toPlaneContours(const std::vector<SliceContours>& slices);
+
 /// Throws Error (one line) for fewer than 3 slices, when the landmarks cannot be paired or no
 /// fold-free fit exists.
 SliceFit fitSlices(const std::vector<SliceContours>& slices, const PreparedModel& prepared, const FitRequest& r);

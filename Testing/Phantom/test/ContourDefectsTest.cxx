@@ -44,6 +44,20 @@ nlohmann::json readJson(const fs::path& p)
   return nlohmann::json::parse(in);
 }
 
+// The summed distance between each slice's estimated shift (summary.json) and the one that
+// undoes its true shift; the estimates and the truth are both relative to the heart's mean.
+double shiftError(const nlohmann::json& summary, const std::map<std::string, Eigen::Vector3d>& truth)
+{
+  double error = 0;
+  for (const auto& e : summary["slice_correction"]["slices"]) {
+    const auto it = truth.find(e["slice"]);
+    EXPECT_NE(it, truth.end()) << e["slice"];
+    if (it != truth.end())
+      error += (Eigen::Vector3d(e["shift_mm"][0], e["shift_mm"][1], e["shift_mm"][2]) + it->second).norm();
+  }
+  return error;
+}
+
 } // namespace
 
 TEST(ContourDefects, ShiftsAreCentredAndThePointsAsAsked)
@@ -108,18 +122,20 @@ TEST(ContourDefects, TheFitCorrectsTheShiftsAndBeatsTheBaselines)
     EXPECT_LT(mean, j["tps"]["distance_to_truth_mm"]["mean"].get<double>()) << seed;
     EXPECT_GT(j["quality"]["mean"].get<double>(), j["tps"]["quality"]["mean"].get<double>()) << seed;
     // The shifts come back: the estimate's error is a fraction of the shifts themselves.
-    double error = 0, size = 0;
-    int n = 0;
-    for (const auto& e : j["slice_correction"]["slices"]) {
-      const auto it = d.shifts.find(e["slice"]);
-      ASSERT_NE(it, d.shifts.end());
-      const Eigen::Vector3d est(e["shift_mm"][0], e["shift_mm"][1], e["shift_mm"][2]);
-      error += (est + it->second).norm();
-      size += it->second.norm();
-      ++n;
-    }
-    EXPECT_LT(error / n, 1.0) << seed;
+    double size = 0;
+    for (const auto& [slice, shift] : d.shifts)
+      size += shift.norm();
+    const double error = shiftError(j, d.shifts);
+    EXPECT_LT(error / static_cast<double>(d.shifts.size()), 1.0) << seed;
     EXPECT_LT(error, 0.5 * size) << seed;
+    // Refined against the fit, at least 10 % closer than the crossings' alone (0.46 -> 0.37,
+    // 0.44 -> 0.38 and 0.62 -> 0.47 mm a slice on these seeds; 0.58 -> 0.35 mm on seeds 1-10).
+    EXPECT_GE(j["slice_correction"]["realignment"]["rounds"].get<int>(), 1) << seed;
+    const auto rc = test::runTagmesh(fit + (s.dir / "crossings").string() + " --realign-rounds 0");
+    ASSERT_EQ(rc.exitCode, 0) << rc.err;
+    const auto jc = readJson(s.dir / "crossings/summary.json");
+    EXPECT_FALSE(jc["slice_correction"].contains("realignment")) << seed;
+    EXPECT_LT(error, 0.9 * shiftError(jc, d.shifts)) << seed;
     // Without the correction the fit is farther from the truth.
     const auto rn = test::runTagmesh(fit + (s.dir / "uncorrected").string() + " --no-slice-correction");
     if (rn.exitCode == 0)
