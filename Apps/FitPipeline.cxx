@@ -315,31 +315,27 @@ nlohmann::json runFit(const FitRequest& r, OutputStage& stage,
   for (SliceContours& s : slices)
     for (Eigen::MatrixX3d* c : {&s.endo, &s.epi})
       *c = smoothContour(*c, s.closed(), r.contourSmoothing);
+  bool misregistered = false; // the crossings saw breath-hold shifts: refine them against the fit
   if (r.sliceCorrection) {
     const SliceAlignment a = hasLongAxis(slices) ? estimateSliceShifts(slices, r.alignment) : shiftsToCentreLine(slices);
     slices = shiftSlices(slices, a);
     reference = shiftSlices(given, a);
     summary["slice_correction"] = sliceCorrectionJson(a);
+    misregistered = a.method == "crossings" && a.rmsBefore - a.rmsAfter >= r.realignment.minCrossingGainMm;
   }
   const double contoursSeconds = since(t); // smoothing and slice correction
   const PreparedModel prepared = prepareSurfaceFit(model, r.fit);
-  if (r.sliceCorrection && summary.contains("slice_correction")) {
-    const nlohmann::json& sc = summary["slice_correction"];
-    const bool misregistered = sc["method"] == "crossings" &&
-                               sc["rms_before_mm"].get<double>() - sc["rms_after_mm"].get<double>() >=
-                                   r.realignment.minCrossingGainMm;
-    if (misregistered && r.realignment.maxRounds > 0) {
-      report(0.72, "slice realignment");
-      const auto t0 = std::chrono::steady_clock::now();
-      const SliceRealignment ra = realignToFit(slices, prepared, request, r.realignment);
-      seconds["realignment"] = since(t0);
-      SliceAlignment moved;
-      for (const auto& [slice, shift] : ra.shifts)
-        moved.shifts.push_back({slice, shift, 0});
-      slices = ra.slices;
-      reference = shiftSlices(reference, moved);
-      addRealignment(summary["slice_correction"], ra);
-    }
+  if (misregistered && r.realignment.maxRounds > 0) {
+    report(0.72, "slice realignment");
+    const auto t0 = std::chrono::steady_clock::now();
+    const SliceRealignment ra = realignToFit(slices, prepared, request, r.realignment);
+    seconds["realignment"] = since(t0);
+    SliceAlignment moved;
+    for (const auto& [slice, shift] : ra.shifts)
+      moved.shifts.push_back({slice, shift, 0});
+    slices = ra.slices;
+    reference = shiftSlices(reference, moved);
+    addRealignment(summary["slice_correction"], ra);
   }
   report(0.75, "deformation");
   const SliceFit sf = fitSlices(slices, prepared, request);

@@ -576,7 +576,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     }
   }
   leaveOutAboveAnnulus(study, sa, ed, stackOrder, given, annulus, confirmed, keep, out);
-  if (std::count_if(centres.begin(), centres.end(), [](const auto& c) { return c.has_value(); }) < 3)
+  if (darkening.empty()) // fewer than three slices to compare
     leaveOutDarkenedWalls(bounds, sa, ed, given, o.minWallChangeRatio, keep, out);
   // The SA contours of the frames kept, ahead of the long-axis ones.
   std::vector<ContourPoint> saContours;
