@@ -1,5 +1,6 @@
 #include "tagmesh/segmentation/SegmentStudy.h"
 
+#include "tagmesh/segmentation/ConcaveEnvelope.h"
 #include "tagmesh/segmentation/Error.h"
 #include "tagmesh/segmentation/FloatImage.h"
 #include "tagmesh/segmentation/LVAxis.h"
@@ -219,25 +220,34 @@ void leaveOutAboveAnnulus(const Study& study, const std::vector<std::size_t>& sa
   }
 }
 
-// With fewer than three SA slices to compare, a wall darker than this fraction of its
-// brightest since end-diastole (tag fading only brightens tissue) has passed the base. After
-// the long-axis views, which take their LV axis from these frames. On the sweep's 50 studies
-// no frame the truth has the LV in fell under 0.8 of it; 60 % of the basal frames it has not did.
+// With fewer than three SA slices to compare, a wall darker than this fraction of the trend
+// its level follows from end-diastole has passed the base. Tag fading only brightens tissue,
+// ever more slowly: the trend is the least concave envelope of the levels, which bridges the
+// frames above the base (the brightest since end-diastole alone, it kept the frames on the
+// way back, whose wall had brightened with the fading but not yet to the myocardium's).
+// After the long-axis views, which take their LV axis from these frames.
 void leaveOutDarkenedWalls(const std::vector<std::vector<ShortAxisBoundary>>& bounds, const std::vector<std::size_t>& sa,
                            int ed, const std::vector<std::map<int, ShortAxisBoundary>>& given, double ratio,
                            std::vector<std::vector<bool>>& keep, StudySegmentation& out)
 {
   for (std::size_t i = 0; i < sa.size(); ++i) {
     const int frames = static_cast<int>(bounds[i].size());
-    double brightest = 0;
+    std::vector<int> kept;
+    std::vector<double> since, level;
     for (int k = 0; k < frames; ++k) {
       const int f = (ed + k) % frames;
-      brightest = std::max(brightest, bounds[i][f].wallLevel);
-      if (keep[i][f] && !given[i].count(f) && bounds[i][f].wallLevel < ratio * brightest) {
-        keep[i][f] = false;
-        ++out.slices[sa[i]].leftOut[kAboveBase];
+      if (keep[i][f]) {
+        kept.push_back(f);
+        since.push_back(k);
+        level.push_back(bounds[i][f].wallLevel);
       }
     }
+    const std::vector<double> trend = concaveEnvelope(since, level);
+    for (std::size_t k = 0; k < kept.size(); ++k)
+      if (!given[i].count(kept[k]) && level[k] < ratio * trend[k]) {
+        keep[i][kept[k]] = false;
+        ++out.slices[sa[i]].leftOut[kAboveBase];
+      }
   }
 }
 

@@ -56,7 +56,8 @@ TEST(AboveTheBase, FramesPastTheBaseAreLeftOutWithOrWithoutOtherSlicesToCompare)
   // Against the other slices' wall (its change since end-diastole): frame 4 alone, where the
   // base crosses the slab, keeps contours (the wall/blood ratio alone kept frames 4 and 10).
   EXPECT_LE(framesKeptPastTheBase(onlySlices(full, {"SA01", "SA02", "SA03", "SA04"}), truth), 1);
-  // Alone, against its own brightest wall since end-diastole: frames 5-7 go (none went before);
-  // on the way back tag fading brightens the wall above the bound.
-  EXPECT_LE(framesKeptPastTheBase(onlySlices(full, {"SA01"}), truth), 4);
+  // Alone, against the trend its own wall's level follows as the tags fade: one frame at the
+  // base's crossing keeps contours (against its brightest wall since end-diastole, four did:
+  // on the way back the fading had brightened the wall above that).
+  EXPECT_LE(framesKeptPastTheBase(onlySlices(full, {"SA01"}), truth), 1);
 }
