@@ -1,5 +1,7 @@
 #include "tagmesh/segmentation/HalfLevelEdge.h"
 
+#include "tagmesh/segmentation/Median.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -25,6 +27,23 @@ double halfLevelCrossing(const std::vector<double>& profile, int at, int window,
     }
   }
   return bestDistance <= window ? best : at;
+}
+
+std::vector<double> halfLevelEndocardium(const std::vector<std::vector<double>>& profiles, const std::vector<int>& endo,
+                                         const std::vector<double>& wallLevels, const std::vector<int>& window,
+                                         const std::vector<int>& last, double dr, double blood, double minGap)
+{
+  const int near = static_cast<int>(1.5 / dr), far = static_cast<int>(3.0 / dr);
+  std::vector<double> out(endo.begin(), endo.end());
+  for (std::size_t k = 0; k < profiles.size(); ++k) {
+    std::vector<double> pool;
+    for (int n = std::max(0, endo[k] - far); n <= endo[k] - near; ++n)
+      pool.push_back(profiles[k][n]);
+    const double inner = pool.empty() ? blood : median(pool);
+    if (inner - wallLevels[k] >= minGap)
+      out[k] = halfLevelCrossing(profiles[k], endo[k], window[k], inner, wallLevels[k], last[k]);
+  }
+  return out;
 }
 
 } // namespace tagmesh

@@ -9,6 +9,7 @@
 #include "tagmesh/segmentation/MarkerTracking.h"
 #include "tagmesh/segmentation/MitralAnnulus.h"
 #include "tagmesh/segmentation/Median.h"
+#include "tagmesh/segmentation/TagLattice.h"
 #include "tagmesh/segmentation/TagSuppression.h"
 #include "tagmesh/segmentation/WallConfinement.h"
 
@@ -16,6 +17,8 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <optional>
+#include <utility>
 
 namespace tagmesh {
 namespace {
@@ -377,7 +380,9 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       previous = &drawn->second;
     const Eigen::Vector2d c = previous && !previous->endo.empty() ? contourCentroid(previous->endo)
                                                                   : (previous ? previous->centre : *centres[i]);
-    bounds[i][f] = shortAxisBoundary(detagged[sa[i]][f], c, study.slices[sa[i]].image.geometry.pixelMm(), bo, previous);
+    ShortAxisBoundaryOptions untagged = bo; // the half-level bias is modelled without tags
+    untagged.halfLevelBias = bo.halfLevelBias && out.slices[sa[i]].families.empty();
+    bounds[i][f] = shortAxisBoundary(detagged[sa[i]][f], c, study.slices[sa[i]].image.geometry.pixelMm(), untagged, previous);
     if (drawn != given[i].end()) {
       bounds[i][f].endo = drawn->second.endo;
       bounds[i][f].epi = drawn->second.epi;
@@ -618,7 +623,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       minSpacing = std::min(minSpacing, f.spacing);
     const double maxMove = 0.5 * minSpacing;
     std::vector<TrackedMarker> tracked;
-    bool first = true, resumed = false;
+    bool first = true, resumed = false, onLattice = false;
     for (int f : frameOrder(study.endDiastolicFrame, frames)) {
       if (!keep[i][f] || paused[i][f]) { // no myocardium, or unsure of it: its markers wait where they were
         resumed = !first; // the heart moves on meanwhile
@@ -636,9 +641,15 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       if (first) {
         first = false;
         const Eigen::Vector2d ref = endo.empty() ? bounds[i][f].centre : contourCentroid(endo);
-        if (fam.size() >= 2)
-          tracked = numberedGridMarkers(detectTagCrossings(responses[0], responses[1], endo, epi), fam[0], fam[1],
-                                        ref, s);
+        if (fam.size() >= 2) {
+          std::vector<Eigen::Vector2d> crossings = detectTagCrossings(responses[0], responses[1], endo, epi);
+          const std::optional<TagLattice> lattice =
+              o.latticeMaxRms > 0 ? fitTagLattice(crossings, fam[0], fam[1], o.latticeMaxRms) : std::nullopt;
+          if (lattice)
+            crossings = latticeCrossings(*lattice, responses[0], responses[1], endo, epi);
+          onLattice = lattice.has_value();
+          tracked = numberedGridMarkers(crossings, fam[0], fam[1], ref, s);
+        }
         for (int family = 0; family < static_cast<int>(std::min<std::size_t>(2, fam.size())); ++family)
           for (const char* kind : {"endo", "epi"})
             for (const ContourTagPoint& c : contourTagCrossings(responses[family], kind[1] == 'n' ? endo : epi)) {
@@ -671,7 +682,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       std::vector<Eigen::Vector2d> placed;
       for (const auto& m : tracked)
         placed.push_back(m.p);
-      if (o.localisationSigmaFactor > 0 && fam.size() >= 2) {
+      if (o.localisationSigmaFactor > 0 && fam.size() >= 2 && !std::exchange(onLattice, false)) {
         GaborBankOptions narrow = o.gabor;
         narrow.sigmaFactor = o.localisationSigmaFactor;
         narrow.spacingSteps = narrow.angleSteps = 3;

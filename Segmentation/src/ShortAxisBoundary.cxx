@@ -2,8 +2,10 @@
 
 #include "Fourier.h"
 #include "tagmesh/segmentation/Error.h"
+#include "tagmesh/segmentation/HalfLevelBias.h"
 #include "tagmesh/segmentation/HalfLevelEdge.h"
 #include "tagmesh/segmentation/PolarPath.h"
+#include "tagmesh/segmentation/RayProfiles.h"
 #include "tagmesh/segmentation/Median.h"
 
 #include <opencv2/imgproc.hpp>
@@ -15,6 +17,25 @@ namespace tagmesh {
 namespace {
 
 constexpr double kFar = 1e6; // cost of a forbidden sample
+
+FloatImage smoothed(const FloatImage& image, double sigma)
+{
+  if (!(sigma > 0))
+    return image;
+  cv::Mat s;
+  cv::GaussianBlur(detail::toMat(image), s, cv::Size(0, 0), sigma);
+  return detail::toFloatImage(s);
+}
+
+// The level 1.5-3 px beyond sample n of a ray (past the epicardium: lung, fat, RV blood);
+// `otherwise` where the ray ends first.
+double levelBeyond(const std::vector<double>& profile, int n, int last, double dr, double otherwise)
+{
+  std::vector<double> beyond;
+  for (int m = n + static_cast<int>(1.5 / dr); m <= std::min(last, n + static_cast<int>(3.0 / dr)); ++m)
+    beyond.push_back(profile[m]);
+  return beyond.empty() ? otherwise : median(beyond);
+}
 
 } // namespace
 
@@ -66,12 +87,7 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
                 ") lies outside the image");
   if (!(pixelMm > 0) || o.rays < 8 || !(o.radialStep > 0))
     throw Error("short-axis boundary: invalid options");
-  FloatImage img = detagged;
-  if (o.smoothingSigma > 0) {
-    cv::Mat m = detail::toMat(detagged), s;
-    cv::GaussianBlur(m, s, cv::Size(0, 0), o.smoothingSigma);
-    img = detail::toFloatImage(s);
-  }
+  const FloatImage img = smoothed(detagged, o.smoothingSigma);
   ShortAxisBoundary out;
   out.centre = centre;
   const double dr = o.radialStep;
@@ -85,20 +101,13 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
   }
   out.endo.closed = out.epi.closed = closed;
   // Profiles and radial gradients; samples off the image are forbidden.
-  std::vector<std::vector<double>> I(K, std::vector<double>(N)), G(K, std::vector<double>(N, 0));
-  std::vector<int> last(K, N - 1);
-  for (int k = 0; k < K; ++k) {
-    for (int n = 0; n < N; ++n) {
-      const Eigen::Vector2d p = centre + n * dr * dirs[k];
-      if (!img.inside(p.x(), p.y())) {
-        last[k] = std::min(last[k], std::max(0, n - 1));
-        I[k][n] = I[k][std::max(0, n - 1)];
-      } else
-        I[k][n] = img.sample(p.x(), p.y());
-    }
+  const RayProfiles profiles = rayProfiles(img, centre, dirs, dr, N);
+  const std::vector<std::vector<double>>& I = profiles.samples;
+  const std::vector<int>& last = profiles.last;
+  std::vector<std::vector<double>> G(K, std::vector<double>(N, 0));
+  for (int k = 0; k < K; ++k)
     for (int n = 1; n + 1 < N; ++n)
       G[k][n] = (I[k][n + 1] - I[k][n - 1]) / (2 * dr);
-  }
   std::vector<double> core;
   for (int k = 0; k < K; ++k)
     for (int n = 0; n * dr <= 2.0 && n < N; ++n)
@@ -252,15 +261,28 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
   // further in. Not the epicardium: a wall of a few pixels blurred by the de-tagging has no
   // plateau on either side (its middle still falls from the blood), nor has an oblique
   // apical epicardium's ramp near it; the half level there lost 0.1-0.2 mm.
-  const int near = static_cast<int>(1.5 / dr), far = static_cast<int>(3.0 / dr);
-  for (int k = 0; hasPool && o.halfLevelWindowPx > 0 && k < K; ++k) {
-    std::vector<double> pool;
-    for (int n = std::max(0, endoPath[k] - far); n <= endoPath[k] - near; ++n)
-      pool.push_back(I[k][n]);
-    const double inner = pool.empty() ? out.bloodLevel : median(pool), outer = out.rayWallLevels[k];
-    const int window = std::max(1, static_cast<int>(std::lround(o.halfLevelWindowPx * across[k] / dr)));
-    if (inner - outer >= o.halfLevelMinContrast * contrast)
-      out.endo.points[k] = centre + halfLevelCrossing(I[k], endoPath[k], window, inner, outer, last[k]) * dr * dirs[k];
+  if (hasPool && o.halfLevelWindowPx > 0) {
+    std::vector<int> window(K);
+    for (int k = 0; k < K; ++k)
+      window[k] = std::max(1, static_cast<int>(std::lround(o.halfLevelWindowPx * across[k] / dr)));
+    std::vector<double> at = halfLevelEndocardium(I, endoPath, out.rayWallLevels, window, last, dr, out.bloodLevel,
+                                                  o.halfLevelMinContrast * contrast);
+    if (o.halfLevelBias && closed) {
+      WallModel m;
+      m.centre = centre;
+      m.startAngleDeg = o.startAngleDeg;
+      m.blood = out.bloodLevel;
+      m.wall = out.rayWallLevels;
+      for (int k = 0; k < K; ++k) {
+        m.endo.push_back(at[k] * dr);
+        m.epi.push_back((endoPath[k] + wall[k]) * dr);
+        m.outside.push_back(levelBeyond(I[k], endoPath[k] + wall[k], last[k], dr, out.rayWallLevels[k]));
+      }
+      const auto filters = [&](const FloatImage& drawn) { return smoothed(drawn, o.smoothingSigma); };
+      at = lessHalfLevelBias(at, m, filters, window, dr, o.halfLevelMinContrast * contrast);
+    }
+    for (int k = 0; k < K; ++k)
+      out.endo.points[k] = centre + at[k] * dr * dirs[k];
   }
   return out;
 }

@@ -77,14 +77,11 @@ bool insideMyocardium(const Contour2D& endo, const Contour2D& epi, const Eigen::
   return !epi.empty() && insidePolygon(epi, p) && (endo.empty() || !insidePolygon(endo, p));
 }
 
-std::vector<Eigen::Vector2d> detectTagCrossings(const TagFamilyResponse& a, const TagFamilyResponse& b,
-                                                const Contour2D& endo, const Contour2D& epi,
-                                                double minMagnitudeFraction)
+std::vector<Eigen::Vector2d> myocardialPixels(const Contour2D& endo, const Contour2D& epi, int columns, int rows)
 {
   std::vector<Eigen::Vector2d> out;
   if (epi.empty())
     return out;
-  const double minSpacing = std::min(a.nominal.spacing, b.nominal.spacing);
   double u0 = 1e300, v0 = 1e300, u1 = -1e300, v1 = -1e300;
   for (const auto& q : epi.points) {
     u0 = std::min(u0, q.x());
@@ -92,15 +89,25 @@ std::vector<Eigen::Vector2d> detectTagCrossings(const TagFamilyResponse& a, cons
     u1 = std::max(u1, q.x());
     v1 = std::max(v1, q.y());
   }
-  std::vector<Eigen::Vector2d> seeds;
+  for (int v = std::max(0, static_cast<int>(v0)); v <= std::min(rows - 1, static_cast<int>(v1) + 1); ++v)
+    for (int u = std::max(0, static_cast<int>(u0)); u <= std::min(columns - 1, static_cast<int>(u1) + 1); ++u)
+      if (insideMyocardium(endo, epi, Eigen::Vector2d(u, v)))
+        out.emplace_back(u, v);
+  return out;
+}
+
+std::vector<Eigen::Vector2d> detectTagCrossings(const TagFamilyResponse& a, const TagFamilyResponse& b,
+                                                const Contour2D& endo, const Contour2D& epi,
+                                                double minMagnitudeFraction)
+{
+  std::vector<Eigen::Vector2d> out;
+  const double minSpacing = std::min(a.nominal.spacing, b.nominal.spacing);
+  const std::vector<Eigen::Vector2d> seeds = myocardialPixels(endo, epi, a.real.columns, a.real.rows);
   std::vector<double> ma, mb;
-  for (int v = std::max(0, static_cast<int>(v0)); v <= std::min(a.real.rows - 1, static_cast<int>(v1) + 1); ++v)
-    for (int u = std::max(0, static_cast<int>(u0)); u <= std::min(a.real.columns - 1, static_cast<int>(u1) + 1); ++u)
-      if (insideMyocardium(endo, epi, Eigen::Vector2d(u, v))) {
-        seeds.emplace_back(u, v);
-        ma.push_back(a.magnitude.at(u, v));
-        mb.push_back(b.magnitude.at(u, v));
-      }
+  for (const Eigen::Vector2d& p : seeds) {
+    ma.push_back(a.magnitude.at(static_cast<int>(p.x()), static_cast<int>(p.y())));
+    mb.push_back(b.magnitude.at(static_cast<int>(p.x()), static_cast<int>(p.y())));
+  }
   const double minA = minMagnitudeFraction * median(ma), minB = minMagnitudeFraction * median(mb);
   for (Eigen::Vector2d p : seeds) {
     if (!refineTagCrossing(a, b, p) || !insideMyocardium(endo, epi, p))

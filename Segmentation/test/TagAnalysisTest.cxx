@@ -5,6 +5,7 @@
 #include "tagmesh/segmentation/PolarPath.h"
 #include "tagmesh/segmentation/ShortAxisBoundary.h"
 #include "tagmesh/segmentation/TagCrossings.h"
+#include "tagmesh/segmentation/TagLattice.h"
 #include "tagmesh/segmentation/TagSpectrum.h"
 #include "tagmesh/segmentation/TagSuppression.h"
 
@@ -102,6 +103,39 @@ TEST(TagCrossings, NewtonFindsTheExactGridCrossings)
     const double i = ku * (q.x() - 47.3) + kv * (q.y() - 45.6), j = lu * (q.x() - 47.3) + lv * (q.y() - 45.6);
     EXPECT_NEAR(i, std::round(i), 0.05 / s);
     EXPECT_NEAR(j, std::round(j), 0.05 / s);
+  }
+}
+
+TEST(TagLattice, ItsCrossingsInARingAreTheExactLatticePointsInIt)
+{
+  // Every lattice point inside the ring, each where the analytic grid has it, to 0.01 px.
+  const double s = 5.0;
+  const FloatImage img = gridImage(96, s, 30.0, 120.0, 47.3, 45.6);
+  const auto r = gaborTagResponses(img, {{s, 30.0}, {s, 120.0}});
+  Contour2D epi, endo;
+  for (int k = 0; k < 64; ++k) {
+    const double a = 2 * M_PI * k / 64;
+    epi.points.emplace_back(48 + 25 * std::cos(a), 48 + 25 * std::sin(a));
+    endo.points.emplace_back(48 + 12 * std::cos(a), 48 + 12 * std::sin(a));
+  }
+  const auto lattice = fitTagLattice(detectTagCrossings(r[0], r[1], endo, epi), {s, 30.0}, {s, 120.0});
+  ASSERT_TRUE(lattice);
+  EXPECT_LT(lattice->rms, 0.05);
+  const auto found = latticeCrossings(*lattice, r[0], r[1], endo, epi);
+  double ku, kv, lu, lv;
+  waveVector({s, 30.0}, ku, kv);
+  waveVector({s, 120.0}, lu, lv);
+  Eigen::Matrix2d K;
+  K << ku, kv, lu, lv;
+  std::size_t expected = 0;
+  for (int i = -12; i <= 12; ++i)
+    for (int j = -12; j <= 12; ++j)
+      expected += insideMyocardium(endo, epi, Eigen::Vector2d(47.3, 45.6) + K.inverse() * Eigen::Vector2d(i, j));
+  EXPECT_EQ(found.size(), expected);
+  for (const auto& q : found) {
+    const Eigen::Vector2d ij = K * (q - Eigen::Vector2d(47.3, 45.6));
+    EXPECT_NEAR(ij.x(), std::round(ij.x()), 0.01 / s);
+    EXPECT_NEAR(ij.y(), std::round(ij.y()), 0.01 / s);
   }
 }
 

@@ -15,4 +15,12 @@ namespace tagmesh {
 double halfLevelCrossing(const std::vector<double>& profile, int at, int window, double inner, double outer,
                          int last);
 
+/// The endocardium on rays of samples `dr` px apart: per ray k, the crossing of profiles[k]
+/// nearest endo[k] (within window[k] samples, up to sample last[k]) of the level half way
+/// between the blood plateau 1.5-3 px inside endo[k] (`blood` where the ray has none) and
+/// wallLevels[k]; endo[k] itself where those levels differ by less than `minGap`. In samples.
+std::vector<double> halfLevelEndocardium(const std::vector<std::vector<double>>& profiles, const std::vector<int>& endo,
+                                         const std::vector<double>& wallLevels, const std::vector<int>& window,
+                                         const std::vector<int>& last, double dr, double blood, double minGap);
+
 } // namespace tagmesh

@@ -42,6 +42,9 @@ struct SegmentationOptions {
   bool markers = true;
   double localisationSigmaFactor = 0.4;    ///< markers tracked with the bank above, then placed with
                                            ///< this narrower window (less bias from strain); 0 = off
+  double latticeMaxRms = 0.25;             ///< at end-diastole the grid markers are their lattice's points
+                                           ///< (TagLattice.h) when it fits the crossings within this many
+                                           ///< px rms (tags moved since they were laid do not); 0 = off
   double recoveryMove = 0.3;               ///< a lost marker comes back within this fraction of the
                                            ///< tag spacing of where its neighbours carry it
   double coherenceMove = 0.4;              ///< a marker farther than this fraction of the tag spacing

@@ -38,6 +38,11 @@ struct ShortAxisBoundaryOptions {
   /// when those levels differ by this fraction of the blood/tissue contrast.
   double halfLevelWindowPx = 1.0;
   double halfLevelMinContrast = 0.25;
+  /// A closed endocardium's half-level crossing less its bias through the smoothing
+  /// (HalfLevelBias.h). For untagged images: in tagged ones the tags the de-tagging leaves at
+  /// the edges move it as much again, the other way or the same, which a model without them
+  /// does not show.
+  bool halfLevelBias = true;
 };
 
 struct ShortAxisBoundary {

@@ -31,6 +31,9 @@ bool refineTagCrossing(const TagFamilyResponse& a, const TagFamilyResponse& b, E
 /// True when p lies inside `epi` and outside `endo` (an empty endo counts as nothing).
 bool insideMyocardium(const Contour2D& endo, const Contour2D& epi, const Eigen::Vector2d& p);
 
+/// The pixels (their centres) inside the myocardium, row by row.
+std::vector<Eigen::Vector2d> myocardialPixels(const Contour2D& endo, const Contour2D& epi, int columns, int rows);
+
 /// Every crossing inside the myocardium, from Newton started on each myocardial pixel, with
 /// duplicates (closer than a third of the tag spacing) merged. Crossings where either
 /// family's magnitude is below `minMagnitudeFraction` of its myocardial median are dropped.
