@@ -81,7 +81,8 @@ std::vector<double> lessHalfLevelBias(const std::vector<double>& measured, const
   for (int round = 0; round < rounds; ++round) {
     const auto [endo, wall] = seenThrough(m, filters, window, dr, minGap);
     for (std::size_t k = 0; k < measured.size(); ++k) {
-      m.endo[k] = std::clamp(m.endo[k] + (measured[k] - endo[k]) * dr, 0.5 * measured[k] * dr, m.epi[k] - 1.0);
+      // Within the cavity's half and a pixel short of the epicardium (a lost search, no runaway).
+      m.endo[k] = std::max(0.5 * measured[k] * dr, std::min(m.epi[k] - 1.0, m.endo[k] + (measured[k] - endo[k]) * dr));
       m.wall[k] += seen.wall[k] - wall[k];
     }
   }
