@@ -58,10 +58,8 @@ std::pair<std::vector<double>, std::vector<double>> seenThrough(const WallModel&
   std::vector<double> wall(K);
   for (int k = 0; k < K; ++k) {
     endo[k] = static_cast<int>(std::lround(model.endo[k] / dr));
-    const int t = static_cast<int>(std::lround(model.epi[k] / dr)) - endo[k];
-    std::vector<double> mid;
-    for (int n = endo[k] + t / 4; n < endo[k] + 3 * t / 4 && n <= p.last[k]; ++n)
-      mid.push_back(p.samples[k][n]);
+    const std::vector<double> mid =
+        wallMiddle(p.samples[k], endo[k], static_cast<int>(std::lround(model.epi[k] / dr)) - endo[k]);
     wall[k] = mid.empty() ? model.wall[k] : median(mid);
   }
   return {halfLevelEndocardium(p.samples, endo, wall, window, p.last, dr, model.blood, minGap), wall};

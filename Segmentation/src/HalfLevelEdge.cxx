@@ -29,6 +29,14 @@ double halfLevelCrossing(const std::vector<double>& profile, int at, int window,
   return bestDistance <= window ? best : at;
 }
 
+std::vector<double> wallMiddle(const std::vector<double>& profile, int start, int thickness)
+{
+  std::vector<double> out;
+  for (int t = thickness / 4; t < 3 * thickness / 4 && start + t < static_cast<int>(profile.size()); ++t)
+    out.push_back(profile[start + t]);
+  return out;
+}
+
 std::vector<double> halfLevelEndocardium(const std::vector<std::vector<double>>& profiles, const std::vector<int>& endo,
                                          const std::vector<double>& wallLevels, const std::vector<int>& window,
                                          const std::vector<int>& last, double dr, double blood, double minGap)

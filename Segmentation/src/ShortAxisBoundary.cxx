@@ -246,9 +246,7 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
   for (int k = 0; k < K; ++k) {
     const int n0 = hasPool ? endoPath[k] : 0;
     out.epi.points.push_back(centre + (n0 + wall[k]) * dr * dirs[k]);
-    std::vector<double> ray;
-    for (int t = wall[k] / 4; t < 3 * wall[k] / 4; ++t)
-      ray.push_back(I[k][n0 + t]);
+    const std::vector<double> ray = wallMiddle(I[k], n0, wall[k]);
     out.rayWallLevels.push_back(median(ray));
     wallSamples.insert(wallSamples.end(), ray.begin(), ray.end());
   }

@@ -96,6 +96,17 @@ std::vector<Eigen::Vector2d> myocardialPixels(const Contour2D& endo, const Conto
   return out;
 }
 
+std::pair<double, double> magnitudeFloors(const TagFamilyResponse& a, const TagFamilyResponse& b,
+                                          const std::vector<Eigen::Vector2d>& wall, double fraction)
+{
+  std::vector<double> ma, mb;
+  for (const Eigen::Vector2d& p : wall) {
+    ma.push_back(a.magnitude.at(static_cast<int>(p.x()), static_cast<int>(p.y())));
+    mb.push_back(b.magnitude.at(static_cast<int>(p.x()), static_cast<int>(p.y())));
+  }
+  return {fraction * median(ma), fraction * median(mb)};
+}
+
 std::vector<Eigen::Vector2d> detectTagCrossings(const TagFamilyResponse& a, const TagFamilyResponse& b,
                                                 const Contour2D& endo, const Contour2D& epi,
                                                 double minMagnitudeFraction)
@@ -103,12 +114,7 @@ std::vector<Eigen::Vector2d> detectTagCrossings(const TagFamilyResponse& a, cons
   std::vector<Eigen::Vector2d> out;
   const double minSpacing = std::min(a.nominal.spacing, b.nominal.spacing);
   const std::vector<Eigen::Vector2d> seeds = myocardialPixels(endo, epi, a.real.columns, a.real.rows);
-  std::vector<double> ma, mb;
-  for (const Eigen::Vector2d& p : seeds) {
-    ma.push_back(a.magnitude.at(static_cast<int>(p.x()), static_cast<int>(p.y())));
-    mb.push_back(b.magnitude.at(static_cast<int>(p.x()), static_cast<int>(p.y())));
-  }
-  const double minA = minMagnitudeFraction * median(ma), minB = minMagnitudeFraction * median(mb);
+  const auto [minA, minB] = magnitudeFloors(a, b, seeds, minMagnitudeFraction);
   for (Eigen::Vector2d p : seeds) {
     if (!refineTagCrossing(a, b, p) || !insideMyocardium(endo, epi, p))
       continue;

@@ -1,6 +1,5 @@
 #include "tagmesh/segmentation/TagLattice.h"
 
-#include "tagmesh/segmentation/Median.h"
 #include "tagmesh/segmentation/TagCrossings.h"
 
 #include <Eigen/Dense>
@@ -106,12 +105,7 @@ std::vector<Eigen::Vector2d> latticeCrossings(const TagLattice& l, const TagFami
   const std::vector<Eigen::Vector2d> wall = myocardialPixels(endo, epi, a.real.columns, a.real.rows);
   if (wall.empty())
     return out;
-  std::vector<double> ma, mb;
-  for (const Eigen::Vector2d& p : wall) {
-    ma.push_back(a.magnitude.at(static_cast<int>(p.x()), static_cast<int>(p.y())));
-    mb.push_back(b.magnitude.at(static_cast<int>(p.x()), static_cast<int>(p.y())));
-  }
-  const double minA = minMagnitudeFraction * median(ma), minB = minMagnitudeFraction * median(mb);
+  const auto [minA, minB] = magnitudeFloors(a, b, wall, minMagnitudeFraction);
   // The index range covering the wall: the wall's pixels taken back through the map.
   const Eigen::Matrix2d toIndex = l.map.leftCols<2>().inverse();
   double i0 = 1e300, i1 = -1e300, j0 = 1e300, j1 = -1e300;

@@ -15,6 +15,10 @@ namespace tagmesh {
 double halfLevelCrossing(const std::vector<double>& profile, int at, int window, double inner, double outer,
                          int last);
 
+/// The samples of the middle half of a wall `thickness` samples thick from sample `start` of
+/// `profile` (away from both edges' blur): what its level is read from.
+std::vector<double> wallMiddle(const std::vector<double>& profile, int start, int thickness);
+
 /// The endocardium on rays of samples `dr` px apart: per ray k, the crossing of profiles[k]
 /// nearest endo[k] (within window[k] samples, up to sample last[k]) of the level half way
 /// between the blood plateau 1.5-3 px inside endo[k] (`blood` where the ray has none) and

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include <utility>
 #include <vector>
 
 namespace tagmesh {
@@ -33,6 +34,11 @@ bool insideMyocardium(const Contour2D& endo, const Contour2D& epi, const Eigen::
 
 /// The pixels (their centres) inside the myocardium, row by row.
 std::vector<Eigen::Vector2d> myocardialPixels(const Contour2D& endo, const Contour2D& epi, int columns, int rows);
+
+/// `fraction` of each family's median magnitude over the pixels `wall`: the least a crossing
+/// must show of each (0 for no pixels).
+std::pair<double, double> magnitudeFloors(const TagFamilyResponse& a, const TagFamilyResponse& b,
+                                          const std::vector<Eigen::Vector2d>& wall, double fraction);
 
 /// Every crossing inside the myocardium, from Newton started on each myocardial pixel, with
 /// duplicates (closer than a third of the tag spacing) merged. Crossings where either
