@@ -32,7 +32,8 @@ void addPhantomCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("--la-slices", args->o.laSlices, "Number of long-axis slices")->capture_default_str();
   cmd->add_option("--frames", args->o.frames, "Frames per heart cycle")->capture_default_str();
   cmd->add_option("--slice-thickness", args->o.sliceThickness, "Slice thickness, mm")->capture_default_str();
-  cmd->add_option("--slice-gap", args->o.sliceGap, "Distance between SA slice centres, mm")->capture_default_str();
+  cmd->add_option("--slice-gap", args->o.sliceGap,
+                  "Distance between SA slice centres, mm (slices past the apex, 94 mm below the base, show no LV)")->capture_default_str();
   cmd->add_option("--pixel-size", args->o.pixelSize, "In-plane pixel size, mm")->capture_default_str();
   cmd->add_option("--matrix", args->matrix, "Image columns and rows, pixels (one value: square; default 144)")
       ->expected(1, 2)

@@ -35,7 +35,8 @@ long+='|SegmentCommand\.SlicesOnTheWrongStructureAreNamedUnsure|FitCommand\.Unsu
 long+='|SegmentationAccuracy\.PhantomStudyMeetsTheAcceptanceBounds|Install\.DownstreamFindPackage'
 long+='|ContourDefects\.TheFitCorrectsTheShiftsAndBeatsTheBaselines|ContourDefects\.LongAxisPiecesArePairedPieceByPiece'
 long+='|FitCommand\.AShortAxisStackAloneIsShiftedOntoItsCentreLine|FitCommand\.TheOriginalMethodsModelIsFittedWithItsRotationsReestimated'
-long+='|SegmentCommand\.WritesTablesPointSetAndPictures|FitCommand\.TrueContoursFitTheTrueSurface)$'
+long+='|SegmentCommand\.WritesTablesPointSetAndPictures|FitCommand\.TrueContoursFitTheTrueSurface'
+long+='|ApicalCap\.TheStacksLastSliceGetsItsDiskOfMyocardiumAndItsMarkers)$'
 # The tests of the tet mesh of ExampleData's model run in one process, beside ctest: each
 # process meshes the model anew, 35-40 s under ASan, so one process saves five meshings.
 tets='TetMeshing.*:TetLaplacian.*:VolumeLaplacianDeformation.AffineBoundaryGivesTheAffineInterior:FemExport.*'

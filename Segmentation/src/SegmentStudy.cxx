@@ -1,5 +1,6 @@
 #include "tagmesh/segmentation/SegmentStudy.h"
 
+#include "tagmesh/segmentation/ApicalCap.h"
 #include "tagmesh/segmentation/ConcaveEnvelope.h"
 #include "tagmesh/segmentation/Error.h"
 #include "tagmesh/segmentation/FloatImage.h"
@@ -162,6 +163,108 @@ void keepBetweenLVSlices(std::vector<const char*>& reasons, const std::vector<st
   for (std::size_t k = showing.front() + 1; k < showing.back(); ++k)
     if (reasons[order[k]] == kAboveBase || reasons[order[k]] == kBeyondApex)
       reasons[order[k]] = nullptr;
+}
+
+// What an apical cap on SA slice i at frame f is judged against (ApicalCap.h): its
+// neighbour towards the base j (the next slice showing the LV there), which a slice h beyond
+// j (or none: h == j) narrows to the expected radius; and where to search from, j's centre.
+// None when the stack does not narrow towards i or its narrowing ends before i (past the apex).
+struct CapPrior {
+  CapNeighbour neighbour;
+  Eigen::Vector2d from;
+};
+
+std::optional<CapPrior> capPrior(std::size_t i, std::size_t j, std::size_t h, int f,
+                                 const std::vector<SliceGeometry>& geometry,
+                                 const std::vector<std::vector<ShortAxisBoundary>>& bounds)
+{
+  const ShortAxisBoundary& n = bounds[j][f];
+  if (n.endo.empty() || n.epi.empty())
+    return std::nullopt;
+  CapPrior p{capNeighbour(n, geometry[j].pixelMm()), {}};
+  const double d23 = std::abs((geometry[i].center() - geometry[j].center()).dot(geometry[j].normal()));
+  double r1 = 0, d12 = 0;
+  if (h != j) {
+    const ShortAxisBoundary& inner = bounds[h][f];
+    if (!inner.endo.empty() && contourArea(inner.endo) < contourArea(n.endo))
+      return std::nullopt; // the stack widens this way: the base
+    r1 = capNeighbour(inner, geometry[h].pixelMm()).epiRadiusMm;
+    d12 = std::abs((geometry[j].center() - geometry[h].center()).dot(geometry[j].normal()));
+  }
+  p.neighbour.expectedRadiusMm = capRadiusMm(r1, p.neighbour.epiRadiusMm, d12, d23);
+  const Eigen::Vector2d c = contourCentroid(n.epi);
+  p.from = geometry[i].toPixel(geometry[j].toPatient(c.x(), c.y())).head<2>();
+  return p;
+}
+
+// SA slices left out as beyond the apex (or above the base) next to the apical end of the run
+// of slices that show the LV at a frame (its cavity the smaller end's): apical caps where they
+// show one at most frames of the cycle (the apex barely moves; a slice past it showed a "cap"
+// at 3 of 12 frames). Frames the stack's narrowing put past the apex (a neighbour's epicardium
+// found short) are searched again with the nearest cap's radius and centre. Those frames'
+// boundaries become the caps, their reasons are cleared and their tags followed.
+void keepApicalCaps(const std::vector<std::size_t>& order, const std::vector<SliceGeometry>& geometry,
+                    const std::vector<std::size_t>& sa, const std::vector<std::vector<FloatImage>>& detagged,
+                    const ShortAxisBoundaryOptions& bo, const ApicalCapOptions& co,
+                    std::vector<std::vector<ShortAxisBoundary>>& bounds,
+                    std::vector<std::vector<const char*>>& reasons, std::vector<std::vector<bool>>& dim)
+{
+  const int frames = static_cast<int>(reasons.size());
+  std::map<std::size_t, std::map<int, ShortAxisBoundary>> caps; // by slice, by frame
+  std::map<std::size_t, std::map<int, CapNeighbour>> missed;    // frames without a prior
+  auto search = [&](std::size_t i, int f, const CapPrior& p) {
+    std::optional<ShortAxisBoundary> cap = apicalCap(detagged[sa[i]][f], p.from, geometry[i].pixelMm(), p.neighbour, bo, co);
+    if (cap)
+      caps[i][f] = std::move(*cap);
+  };
+  for (int f = 0; f < frames; ++f) {
+    std::vector<std::size_t> showing; // positions along the stack
+    for (std::size_t k = 0; k < order.size(); ++k)
+      if (!reasons[f][order[k]])
+        showing.push_back(k);
+    if (showing.empty())
+      continue;
+    const std::size_t a = order[showing.front()], b = order[showing.back()];
+    const bool towardsEnd = showing.size() < 2 || bounds[a][f].endo.empty() || bounds[b][f].endo.empty() ||
+                            contourArea(bounds[b][f].endo) < contourArea(bounds[a][f].endo);
+    for (int end = 0; end < 2; ++end) {
+      if (showing.size() >= 2 && (end == 1) != towardsEnd)
+        continue; // the base's end
+      const std::size_t last = end ? showing.back() : showing.front();
+      const long k = static_cast<long>(last) + (end ? 1 : -1);
+      if (k < 0 || k >= static_cast<long>(order.size()))
+        continue;
+      const std::size_t i = order[k], j = order[last];
+      if (reasons[f][i] != kBeyondApex && reasons[f][i] != kAboveBase)
+        continue;
+      const std::size_t h = showing.size() < 2 ? j : order[end ? showing[showing.size() - 2] : showing[1]];
+      const std::optional<CapPrior> p = capPrior(i, j, h, f, geometry, bounds);
+      if (p && p->neighbour.expectedRadiusMm > 0)
+        search(i, f, *p);
+      else if (p)
+        missed[i][f] = p->neighbour;
+    }
+  }
+  for (auto& [i, byFrame] : caps) {
+    if (byFrame.size() < co.minFrameFraction * frames)
+      continue;
+    for (const auto& [f, neighbour] : missed[i]) {
+      int nearest = -1; // the nearest frame with a cap, around the cycle
+      for (const auto& [g, found] : byFrame)
+        if (nearest < 0 || std::min(std::abs(g - f), frames - std::abs(g - f)) <
+                               std::min(std::abs(nearest - f), frames - std::abs(nearest - f)))
+          nearest = g;
+      const ShortAxisBoundary& near = byFrame.at(nearest);
+      CapPrior p{neighbour, contourCentroid(near.epi)};
+      p.neighbour.expectedRadiusMm = capNeighbour(near, geometry[i].pixelMm()).epiRadiusMm;
+      search(i, f, p);
+    }
+    for (auto& [f, cap] : byFrame) {
+      bounds[i][f] = std::move(cap);
+      reasons[f][i] = nullptr;
+      dim[f][i] = false;
+    }
+  }
 }
 
 // value(i, f) of each SA slice frame over the median of the values of the slices with a
@@ -448,14 +551,16 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
   for (std::size_t i = 0; i < darkening.size(); ++i)
     for (int f = 0; f < frames; ++f)
       confirmed[i][f] = f == ed || darkerWall(i, ed) || darkening[i][f] < o.confirmWallChangeRatio;
+  std::vector<std::vector<const char*>> reasonsAt(frames, std::vector<const char*>(sa.size(), nullptr));
+  std::vector<std::vector<bool>> dimAt(frames, std::vector<bool>(sa.size(), false)); // wall or pool darker
   for (int f = 0; f < frames; ++f) {
     std::vector<double> blood;
     for (std::size_t i = 0; i < sa.size(); ++i)
       if (centres[i])
         blood.push_back(bounds[i][f].bloodLevel);
     const double typicalBlood = median(blood);
-    std::vector<const char*> reasons(sa.size(), nullptr);
-    std::vector<bool> dim(sa.size(), false); // wall or pool darker than the other slices'
+    std::vector<const char*>& reasons = reasonsAt[f];
+    std::vector<bool>& dim = dimAt[f];
     for (std::size_t i = 0; i < sa.size(); ++i) {
       const bool darkWall = !darkening.empty() && (darkening[i][f] < o.minWallChangeRatio ||
                                                    (darkerWall(i, f) && confirmed[i][f]));
@@ -474,15 +579,18 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
         reason = "no wall found";
     }
     keepBetweenLVSlices(reasons, stackOrder);
+  }
+  if (o.apicalCaps)
+    keepApicalCaps(stackOrder, geometry, sa, detagged, o.boundary, o.apicalCap, bounds, reasonsAt, dimAt);
+  for (int f = 0; f < frames; ++f)
     for (std::size_t i = 0; i < sa.size(); ++i) {
-      keep[i][f] = !reasons[i];
+      keep[i][f] = !reasonsAt[f][i];
       // Kept against its levels (a closing cavity, a slice between LV slices): its contours
       // stand, but its tags, pressed into a thick wall, are not followed (identity switches).
-      paused[i][f] = keep[i][f] && dim[i] && !given[i].count(f);
-      if (reasons[i])
-        ++out.slices[sa[i]].leftOut[reasons[i]];
+      paused[i][f] = keep[i][f] && dimAt[f][i] && !given[i].count(f);
+      if (reasonsAt[f][i])
+        ++out.slices[sa[i]].leftOut[reasonsAt[f][i]];
     }
-  }
   // Long-axis slices: rays from the LV axis of the same frame's short-axis contours. Their
   // boundaries join the short-axis ones (after them) for the marker step.
   std::vector<std::size_t> analysed = sa;

@@ -130,7 +130,7 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
 
   // Endocardium: falling edge with blood inside.
   std::vector<int> endoPath(K, 0);
-  const bool hasPool = out.bloodLevel > out.threshold && (!previous || !previous->endo.empty());
+  const bool hasPool = o.cavity && out.bloodLevel > out.threshold && (!previous || !previous->endo.empty());
   if (hasPool) {
     std::vector<std::vector<double>> C(K, std::vector<double>(N, kFar));
     for (int k = 0; k < K; ++k) {
@@ -154,7 +154,7 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
   // Epicardium: an edge of either sign (lung and mediastinum are darker, RV blood and fat
   // brighter) between the wall thickness limits beyond the endocardium.
   const int tMin = static_cast<int>(o.minWallMm / pixelMm / dr), tMax = static_cast<int>(o.maxWallMm / pixelMm / dr);
-  const int t0 = hasPool ? tMin : static_cast<int>(1.5 / dr);
+  const int t0 = hasPool || !o.cavity ? tMin : static_cast<int>(1.5 / dr); // a cap: no nearer than its least
   // Rays cross the wall at their own angle (steeply near the base ends of a long-axis
   // slice), so the shape coupling compares the thickness across the wall: along the ray
   // times the sine of the angle between ray and endocardium, whose direction is taken over
@@ -177,17 +177,20 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
   std::vector<double> nearWall;
   const int edgeTail = static_cast<int>(1.0 / dr); // the endocardial edge still falls a pixel on
   for (int k = 0; k < K; ++k) {
-    inWall[k] = hasPool ? endoPath[k] : 0;
-    while (inWall[k] < last[k] && I[k][inWall[k]] >= out.threshold)
+    inWall[k] = hasPool ? endoPath[k] : (o.cavity ? 0 : t0);
+    while (o.cavity && inWall[k] < last[k] && I[k][inWall[k]] >= out.threshold)
       ++inWall[k];
-    for (int n = inWall[k] + edgeTail; n < std::min(last[k] + 1, inWall[k] + edgeTail + tMin); ++n)
+    const int from = o.cavity ? inWall[k] + edgeTail : 0; // a cap's wall: its disk within its least radius
+    for (int n = from; n < std::min(last[k] + 1, o.cavity ? from + tMin : t0); ++n)
       nearWall.push_back(I[k][n]);
   }
   const double wallNearEndo = nearWall.empty() ? out.threshold : median(nearWall);
   std::vector<double> spread;
   for (double x : nearWall)
     spread.push_back(std::abs(x - wallNearEndo));
-  const double brightCut = wallNearEndo < out.threshold
+  // A cap has no blood to be under: brighter than its disk's spread.
+  const double brightCut = !o.cavity ? wallNearEndo + 3 * median(spread)
+                           : wallNearEndo < out.threshold
                                ? std::max(0.5 * (wallNearEndo + out.threshold), wallNearEndo + 3 * median(spread))
                                : out.threshold;
   // Bright samples (fat, RV blood) once the ray is in the wall: the epicardium is the first
@@ -220,8 +223,9 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
       const double prior = previous ? priorRadius(previous->epi, k) : -1.0;
       // The tail of the endocardial edge, where |gradient| still falls away from it (wide
       // at wide tag spacings, blurred by the de-tagging notches), is no epicardial edge.
-      int tailEnd = n0 + 1;
-      while (hasPool && tailEnd + 1 <= last[k] && std::abs(G[k][tailEnd + 1]) <= std::abs(G[k][tailEnd]))
+      // A cap's from its least radius: the blur of a cavity ending within the slab.
+      int tailEnd = (o.cavity ? n0 : t0) + 1;
+      while ((hasPool || !o.cavity) && tailEnd + 1 <= last[k] && std::abs(G[k][tailEnd + 1]) <= std::abs(G[k][tailEnd]))
         ++tailEnd;
       for (int t = t0; t <= tMax && n0 + t <= last[k]; ++t) {
         const int n = n0 + t;

@@ -380,15 +380,22 @@ TEST(SegmentCommand, AnApicalWallIsNotTheTailOfTheCavityEdge)
   // 1.3 mm pixels, 8 mm slab: at the apex the cavity edge is blurred over 4 px, and its noisy
   // tail, 2 px out, was the strongest edge beyond the 3 mm minimum wall. Seed 76084's apical
   // slice had its epicardium 7.8 px inside the truth's (Dice 0.13); searched again towards the
-  // other slices' wall thickness it is within 2.5 px on every slice of these seeds.
+  // other slices' wall thickness it is within 2.5 px on every slice of these seeds. The
+  // apical cap past the cavity (SA09, no endocardium) is ApicalCapStudyTest's.
   for (int seed : {76084, 11, 202, 3003}) {
     int scored = 0;
-    for (const ContourAgreement& a :
-         phantomContourAgreement(test::tempDir("segment-apical-wall-" + std::to_string(seed)),
-                                 "--seed " + std::to_string(seed) +
-                                     " --snr 14.7 --sa-slices 9 --la-slices 0 --frames 2 --pixel-size 1.324"
-                                     " --matrix 160 160 --tag-spacing 7.921 --tag-angle 29.443")) {
-      if (a.slice.rfind("SA", 0) != 0 || !a.inReference || !a.inResult)
+    const fs::path dir = test::tempDir("segment-apical-wall-" + std::to_string(seed));
+    const std::vector<ContourAgreement> agreement =
+        phantomContourAgreement(dir, "--seed " + std::to_string(seed) +
+                                         " --snr 14.7 --sa-slices 9 --la-slices 0 --frames 2 --pixel-size 1.324"
+                                         " --matrix 160 160 --tag-spacing 7.921 --tag-angle 29.443");
+    std::set<std::string> withCavity;
+    for (const ContourPoint& p : readContours(dir / "out/contours.csv"))
+      if (p.label == "endo")
+        withCavity.insert(p.slice + " " + std::to_string(p.frame));
+    for (const ContourAgreement& a : agreement) {
+      if (a.slice.rfind("SA", 0) != 0 || !a.inReference || !a.inResult ||
+          !withCavity.count(a.slice + " " + std::to_string(a.frame)))
         continue;
       ++scored;
       EXPECT_LE(a.epiDistance, 2.5) << "seed " << seed << " " << a.slice << " frame " << a.frame;

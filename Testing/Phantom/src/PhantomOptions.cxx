@@ -43,9 +43,10 @@ void PhantomOptions::validate() const
   if (baseDescent)
     require(finite(*baseDescent) && *baseDescent >= 0 && *baseDescent <= 25, "--base-descent", "0 to 25 mm",
             *baseDescent);
-  // The SA stack must stay inside the LV (apex of the default heart is about 94 mm below the base).
-  require(8 + (saSlices - 1) * sliceGap <= 90, "--sa-slices/--slice-gap",
-          "a stack shorter than the LV (8 mm + (slices-1) x gap <= 90 mm)", 8 + (saSlices - 1) * sliceGap);
+  // The apex of the default heart is about 94 mm below the base: slices past it show no LV (no
+  // truth contours there), as a stack planned beyond the apex does; at most 36 mm past.
+  require(8 + (saSlices - 1) * sliceGap <= 130, "--sa-slices/--slice-gap",
+          "a stack at most 130 mm long (8 mm + (slices-1) x gap)", 8 + (saSlices - 1) * sliceGap);
 }
 
 std::map<std::string, std::string> PhantomOptions::toMap() const

@@ -3,6 +3,7 @@
 // estimated), a de-tagged image and Gabor responses per frame, LV contours from end-diastole
 // through the cycle (each frame seeded by the previous one), and material markers tracked
 // from end-diastole. Output in the stage tables' types (patient LPS mm and pixels).
+#include "tagmesh/segmentation/ApicalCap.h"
 #include "tagmesh/segmentation/ContourTable.h"
 #include "tagmesh/segmentation/GaborFilterBank.h"
 #include "tagmesh/segmentation/LongAxisBoundary.h"
@@ -74,6 +75,9 @@ struct SegmentationOptions {
                                            ///< fraction of the study's median is searched again, pulled
                                            ///< towards that median (apical slices: the cavity's blurred
                                            ///< edge taken for the epicardium)
+  bool apicalCaps = true;                  ///< a slice past the cavity's apex but not the epicardium's
+                                           ///< gets its disk of myocardium (ApicalCap.h)
+  ApicalCapOptions apicalCap;
 };
 
 struct SliceSegmentationReport {

@@ -43,6 +43,9 @@ struct ShortAxisBoundaryOptions {
   /// the edges move it as much again, the other way or the same, which a model without them
   /// does not show.
   bool halfLevelBias = true;
+  /// False: an apical cap, solid myocardium with no pool to search for; the epicardium is
+  /// then the edge out of the tissue around the centre, maxWallMm from it at most.
+  bool cavity = true;
 };
 
 struct ShortAxisBoundary {
