@@ -155,16 +155,23 @@ SliceAlignment estimateSliceShifts(const std::vector<SliceContours>& slices, con
       out.shifts[i].shift = basis[i] * v.segment<2>(2 * i);
     return shiftSlices(slices, out);
   };
-  // The heart's position itself is not seen: a common translation t (each slice's share of
-  // it, P_i t, in its plane) changes the crossings only at second order. The shifts are
-  // relative to the heart's mean position: they add up to zero (G u = 0, held by a penalty).
-  Eigen::MatrixXd G(3, 2 * n);
-  for (int i = 0; i < n; ++i)
-    G.middleCols<2>(2 * i) = basis[i];
-  constexpr double kGauge = 100.0;
   std::vector<SliceContours> moved = slices;
   std::vector<int> count(n, 0);
   out.rmsBefore = residuals(moved, nullptr, nullptr, nullptr, &count);
+  // The heart's position itself is not seen: a common translation t (each slice's share of
+  // it, P_i t, in its plane) changes the crossings only at second order. The shifts of the
+  // slices the crossings see are relative to their mean position: they add up to zero (G u
+  // = 0, held by a penalty). A slice no crossing sees stays where it is (held by the same
+  // penalty): in the sum it took up the others' drift (a basal slice above the LA curves'
+  // ends moved 1.4 mm, and 3.4 mm once an apical cap joined the stack).
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(3, 2 * n);
+  Eigen::VectorXd unseen = Eigen::VectorXd::Zero(2 * n);
+  for (int i = 0; i < n; ++i)
+    if (count[i] > 0)
+      G.middleCols<2>(2 * i) = basis[i];
+    else
+      unseen.segment<2>(2 * i).setOnes();
+  constexpr double kGauge = 100.0;
   if (out.crossings == 0) {
     out.skipped = "no long-axis contour crosses a short-axis slice";
     return out;
@@ -186,9 +193,10 @@ SliceAlignment estimateSliceShifts(const std::vector<SliceContours>& slices, con
     Eigen::VectorXd r, w;
     residuals(moved, &J, &r, &w, nullptr);
     const Eigen::MatrixXd JtW = J.transpose() * w.asDiagonal();
-    const Eigen::MatrixXd H =
-        JtW * J + o.ridge * Eigen::MatrixXd::Identity(2 * n, 2 * n) + kGauge * G.transpose() * G;
-    const Eigen::VectorXd step = H.ldlt().solve(JtW * r - o.ridge * u - kGauge * G.transpose() * (G * u));
+    const Eigen::MatrixXd H = JtW * J + o.ridge * Eigen::MatrixXd::Identity(2 * n, 2 * n) +
+                              kGauge * (G.transpose() * G + Eigen::MatrixXd(unseen.asDiagonal()));
+    const Eigen::VectorXd step =
+        H.ldlt().solve(JtW * r - o.ridge * u - kGauge * (G.transpose() * (G * u) + unseen.cwiseProduct(u)));
     u += step;
     moved = apply(u);
     if (step.cwiseAbs().maxCoeff() < 1e-3)

@@ -253,3 +253,25 @@ TEST(CentreLineAlignment, ATiltedStraightStackNeedsNoShiftAndShiftedSlicesComeBa
   const SliceAlignment none = shiftsToCentreLine(three);
   EXPECT_NE(none.skipped.find("3 SA slices"), std::string::npos) << none.skipped;
 }
+
+TEST(SliceAlignment, ASliceNoCrossingSeesStaysWhereItIs)
+{
+  // A basal slice 5 mm above the LA curves' ends, and SA2 moved 2.2 mm: the crossings bring
+  // SA2 back relative to the slices they see; the unseen slice is not moved (in the sum of
+  // all shifts it used to take up the others' drift).
+  std::vector<SliceContours> slices = analyticLV(2);
+  SliceContours above = slices.front();
+  above.slice = "SA-above";
+  above.planePoint = Eigen::Vector3d(0, 0, 5);
+  above.endo = saLoop(kEndo, 0).rowwise() + Eigen::RowVector3d(0, 0, 5);
+  above.epi = saLoop(kEpi, 0).rowwise() + Eigen::RowVector3d(0, 0, 5);
+  slices.push_back(above);
+  slices[2].endo = slices[2].endo.rowwise() + Eigen::RowVector3d(2, 1, 0);
+  slices[2].epi = slices[2].epi.rowwise() + Eigen::RowVector3d(2, 1, 0);
+  const SliceAlignment est = estimateSliceShifts(slices);
+  ASSERT_EQ(est.shifts.size(), slices.size());
+  EXPECT_EQ(est.shifts.back().crossings, 0);
+  EXPECT_LT(est.shifts.back().shift.norm(), 1e-3);
+  EXPECT_LT((est.shifts[2].shift - est.shifts[0].shift + Eigen::Vector3d(2, 1, 0)).norm(), 0.1);
+  EXPECT_LT(est.rmsAfter, 0.05);
+}
