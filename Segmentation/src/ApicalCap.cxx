@@ -59,7 +59,7 @@ std::optional<ShortAxisBoundary> apicalCap(const FloatImage& detagged, const Eig
   b.maxWallMm = o.searchTo * expected;
   b.expectedWallMm = expected;
   b.thicknessWeight = o.radiusWeight;
-  const ShortAxisBoundary cap = shortAxisBoundary(detagged, centre, pixelMm, b);
+  ShortAxisBoundary cap = shortAxisBoundary(detagged, centre, pixelMm, b);
   ApicalCapMeasures m;
   m.radiusRatio = meanRadius(cap.epi) / outer;
   m.levelRatio = cap.wallLevel / std::max(1e-9, neighbour.wallLevel);
@@ -71,6 +71,7 @@ std::optional<ShortAxisBoundary> apicalCap(const FloatImage& detagged, const Eig
                     m.edgeFraction >= o.minEdgeFraction;
   if (!disk)
     return std::nullopt;
+  cap.apicalCap = true;
   return cap;
 }
 

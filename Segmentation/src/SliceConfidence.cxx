@@ -33,8 +33,12 @@ std::vector<double> rayThickness(const ShortAxisBoundary& b)
   return t;
 }
 
+// An apical cap has no blood to contrast with: its disk was judged against its neighbour's
+// wall and on its edge when it was found (ApicalCap.h).
 double contrastTerm(const ShortAxisBoundary& b)
 {
+  if (b.apicalCap)
+    return 1;
   return confidenceRamp((b.bloodLevel - b.wallLevel) / std::max(1e-9, b.bloodLevel), 0.1, 0.3);
 }
 
@@ -174,7 +178,8 @@ std::vector<SliceConfidence> shortAxisConfidence(const std::vector<SliceContours
       if (m != k) {
         const double d = (centre[m] - centre[k]).norm();
         others.push_back(centre[m]);
-        otherWalls.push_back(wallMm[m]);
+        if (!slices[at[m]].frames[ed].apicalCap)
+          otherWalls.push_back(wallMm[m]);
         byDistance.emplace_back(d, std::abs(std::log(std::max(1e-9, epiArea[k]) / std::max(1e-9, epiArea[m]))));
         if (cavityArea[k] > 0 && cavityArea[m] > 0)
           cavities.emplace_back(d, std::log(cavityArea[k] / cavityArea[m]));
@@ -184,11 +189,13 @@ std::vector<SliceConfidence> shortAxisConfidence(const std::vector<SliceContours
     SliceConfidence& c = out[at[k]];
     // Breath-hold misregistration moves slices up to about 5 mm off the line.
     c.centreLine = confidenceRamp(lineDistance(others, centre[k]), 15.0, 7.0);
-    const double wall = std::abs(std::log(std::max(1e-9, wallMm[k]) / std::max(1e-9, median(otherWalls))));
     // The better of the two nearest slices: one wrong neighbour does not make a slice unsure.
     const double area = std::min(byDistance[0].second, byDistance[1].second);
-    c.neighbours = std::min(confidenceRamp(wall, std::log(3.0), std::log(1.6)),
-                            confidenceRamp(area, std::log(4.0), std::log(2.0)));
+    c.neighbours = confidenceRamp(area, std::log(4.0), std::log(2.0));
+    if (!slices[at[k]].frames[ed].apicalCap) { // a cap's disk has no wall thickness
+      const double wall = std::abs(std::log(std::max(1e-9, wallMm[k]) / std::max(1e-9, median(otherWalls))));
+      c.neighbours = std::min(c.neighbours, confidenceRamp(wall, std::log(3.0), std::log(1.6)));
+    }
     // A cavity larger than both nearest slices' (the cavity narrows towards the apex, and
     // from slice to slice by well under half): tagged myocardium taken for blood. An apical
     // slice of a small heart whose cavity took in the whole wall had 6 and 24 times theirs.

@@ -126,3 +126,27 @@ TEST(SliceConfidence, ASliceWithNoKeptFrameIsUnsureAndTwoSlicesAreNotCompared)
   for (const SliceConfidence& c : shortAxisConfidence(slices, 0))
     EXPECT_DOUBLE_EQ(c.value(), 1.0);
 }
+
+TEST(SliceConfidence, AnApicalCapIsJudgedWithoutBloodOrWallThickness)
+{
+  // The last slice a disk of radius 20 px, its level the wall's: no pool to contrast with, no
+  // wall thickness to compare. As a cap it is sure; as a slice found without a pool it is not.
+  for (bool cap : {true, false}) {
+    std::vector<SliceContoursOverCycle> s = stack();
+    for (ShortAxisBoundary& b : s.back().frames) {
+      b.endo = {};
+      b.epi = circle(b.centre, 20);
+      b.bloodLevel = b.wallLevel;
+      b.apicalCap = cap;
+    }
+    const std::vector<SliceConfidence> c = shortAxisConfidence(s, 0);
+    if (cap) {
+      EXPECT_DOUBLE_EQ(c.back().value(), 1.0);
+      for (int i = 0; i < 4; ++i)
+        expectSure(c[i], "", i); // the others' wall median leaves the cap out
+    } else {
+      EXPECT_DOUBLE_EQ(c.back().contrast, 0.0);
+      EXPECT_DOUBLE_EQ(c.back().neighbours, 0.0);
+    }
+  }
+}

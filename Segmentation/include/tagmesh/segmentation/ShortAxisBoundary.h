@@ -56,6 +56,7 @@ struct ShortAxisBoundary {
   double wallLevel = 0;    ///< median intensity between the contours
   double threshold = 0;    ///< blood / tissue threshold (Otsu around the centre)
   std::vector<double> rayWallLevels; ///< median intensity between the contours on each ray
+  bool apicalCap = false;  ///< an apical cap's disk (ApicalCap.h): no pool, no wall thickness
 };
 
 /// `pixelMm`: in-plane pixel size. Throws Error when the centre lies outside the image.
