@@ -115,7 +115,8 @@ std::map<int, ShortAxisBoundary> givenBoundaries(const std::vector<ContourPoint>
   return out;
 }
 
-// The drawn frame nearest end-diastole (cyclically); -1 when none is drawn.
+// The frame of `given` nearest frame `ed` around the cycle (the drawn frame nearest
+// end-diastole, the cap nearest a frame without one); -1 when `given` is empty.
 int nearestFrame(const std::map<int, ShortAxisBoundary>& given, int ed, int frames)
 {
   int best = -1, bestDistance = frames;
@@ -249,12 +250,7 @@ void keepApicalCaps(const std::vector<std::size_t>& order, const std::vector<Sli
     if (byFrame.size() < co.minFrameFraction * frames)
       continue;
     for (const auto& [f, neighbour] : missed[i]) {
-      int nearest = -1; // the nearest frame with a cap, around the cycle
-      for (const auto& [g, found] : byFrame)
-        if (nearest < 0 || std::min(std::abs(g - f), frames - std::abs(g - f)) <
-                               std::min(std::abs(nearest - f), frames - std::abs(nearest - f)))
-          nearest = g;
-      const ShortAxisBoundary& near = byFrame.at(nearest);
+      const ShortAxisBoundary& near = byFrame.at(nearestFrame(byFrame, f, frames));
       CapPrior p{neighbour, contourCentroid(near.epi)};
       p.neighbour.expectedRadiusMm = capNeighbour(near, geometry[i].pixelMm()).epiRadiusMm;
       search(i, f, p);
