@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 
 namespace tagmesh {
 namespace {
@@ -24,17 +25,35 @@ bool insidePolygon(const Contour2D& c, const Eigen::Vector2d& p)
   return in;
 }
 
+// The complex response at p from its four pixels, each brought to p along the family's
+// nominal wave before the bilinear weights: at 3 px per tag period neighbours differ by 120
+// degrees of phase, and interpolating the raw responses bends the phase between pixels (its
+// slope swings from a third to three times the tags', so Newton on it stalls short of the
+// crossing).
+std::complex<double> demodulatedResponse(const TagFamilyResponse& r, const Eigen::Vector2d& p)
+{
+  const int columns = r.real.columns, rows = r.real.rows;
+  const double u = std::clamp(p.x(), 0.0, columns - 1.0), v = std::clamp(p.y(), 0.0, rows - 1.0);
+  const int u0 = std::min(static_cast<int>(u), std::max(0, columns - 2));
+  const int v0 = std::min(static_cast<int>(v), std::max(0, rows - 2));
+  double ku, kv;
+  waveVector(r.nominal, ku, kv);
+  std::complex<double> sum = 0;
+  for (int dv = 0; dv <= 1; ++dv)
+    for (int du = 0; du <= 1; ++du) {
+      const int x = std::min(u0 + du, columns - 1), y = std::min(v0 + dv, rows - 1);
+      const double w = (du ? u - u0 : 1 - (u - u0)) * (dv ? v - v0 : 1 - (v - v0));
+      const double back = -2 * M_PI * (ku * (x - u) + kv * (y - v));
+      sum += w * std::complex<double>(r.real.at(x, y), r.imag.at(x, y)) * std::polar(1.0, back);
+    }
+  return sum;
+}
+
 } // namespace
 
-double responsePhase(const TagFamilyResponse& r, const Eigen::Vector2d& p)
-{
-  return std::atan2(r.imag.sample(p.x(), p.y()), r.real.sample(p.x(), p.y()));
-}
+double responsePhase(const TagFamilyResponse& r, const Eigen::Vector2d& p) { return std::arg(demodulatedResponse(r, p)); }
 
-double responseMagnitude(const TagFamilyResponse& r, const Eigen::Vector2d& p)
-{
-  return std::hypot(r.imag.sample(p.x(), p.y()), r.real.sample(p.x(), p.y()));
-}
+double responseMagnitude(const TagFamilyResponse& r, const Eigen::Vector2d& p) { return std::abs(demodulatedResponse(r, p)); }
 
 double tagLinesCrossed(const TagFamilyResponse& r, const Eigen::Vector2d& from, const Eigen::Vector2d& to)
 {

@@ -106,6 +106,32 @@ TEST(TagCrossings, NewtonFindsTheExactGridCrossings)
   }
 }
 
+// At under 3 px per tag period the phase turns by over 120 degrees from pixel to pixel:
+// Newton must still reach every crossing of a strained grid (its spacing 6 % off the
+// nominal) from a start a third of a pixel off, to within a tenth of a pixel (the grid's
+// own harmonics alias at this spacing).
+TEST(TagCrossings, NewtonReachesEveryCrossingAtUnderThreePixelsPerTag)
+{
+  for (const double s : {2.6, 3.0}) {
+    const double u0 = 47.3, v0 = 45.6;
+    const FloatImage img = gridImage(96, s, 30.0, 120.0, u0, v0);
+    const auto r = gaborTagResponses(img, {{s * 1.06, 30.0}, {s * 1.06, 120.0}});
+    double ku, kv, lu, lv;
+    waveVector({s, 30.0}, ku, kv);
+    waveVector({s, 120.0}, lu, lv);
+    const Eigen::Matrix2d K = (Eigen::Matrix2d() << ku, kv, lu, lv).finished();
+    int reached = 0, tried = 0;
+    for (int i = -5; i <= 5; ++i)
+      for (int j = -5; j <= 5; ++j) {
+        const Eigen::Vector2d q = Eigen::Vector2d(u0, v0) + K.inverse() * Eigen::Vector2d(i, j);
+        Eigen::Vector2d p = q + Eigen::Vector2d(0.25, -0.2);
+        ++tried;
+        reached += refineTagCrossing(r[0], r[1], p) && (p - q).norm() < 0.1;
+      }
+    EXPECT_EQ(reached, tried) << "spacing " << s;
+  }
+}
+
 TEST(TagLattice, ItsCrossingsInARingAreTheExactLatticePointsInIt)
 {
   // Every lattice point inside the ring, each where the analytic grid has it, to 0.01 px.

@@ -1,9 +1,10 @@
 #pragma once
 // Tag intersections at sub-pixel precision from the Gabor phase (in the manner of harmonic
 // phase analysis): a crossing of two families' centre lines is where both phases equal pi,
-// found by Newton's method on the bilinearly interpolated complex responses, with the
-// selected filters' wave vectors (2 pi k) as the Jacobian. Tag lines meeting a contour are
-// the phase-pi crossings along the contour.
+// found by Newton's method on the complex responses interpolated between pixels along the
+// family's nominal wave (demodulated, weighted bilinearly, modulated back), with the selected
+// filters' wave vectors (2 pi k) as the Jacobian. Tag lines meeting a contour are the
+// phase-pi crossings along the contour.
 #include "tagmesh/segmentation/Contour2D.h"
 #include "tagmesh/segmentation/GaborFilterBank.h"
 
@@ -14,7 +15,8 @@
 
 namespace tagmesh {
 
-/// Phase of a family's response at (u, v), radians in (-pi, pi].
+/// Phase of a family's response at (u, v), radians in (-pi, pi]: exact between pixels for
+/// tags at the nominal spacing and angle, however few pixels a period spans.
 double responsePhase(const TagFamilyResponse& r, const Eigen::Vector2d& p);
 /// Magnitude of a family's response at (u, v).
 double responseMagnitude(const TagFamilyResponse& r, const Eigen::Vector2d& p);
