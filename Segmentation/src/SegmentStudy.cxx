@@ -738,9 +738,10 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       }
       const Contour2D& endo = bounds[i][f].endo;
       const Contour2D& epi = bounds[i][f].epi;
-      FloatImage modulation = tagModulation(frameImage(sl.image, f), detagged[s][f]);
-      if (!first && o.confineToWall) // at end-diastole the tags outside still line up with the wall's
-        modulation = confinedToWall(modulation, endo, epi);
+      // At end-diastole the tags outside still line up with the wall's: the image is taken whole.
+      const FloatImage modulation = !first && o.confineToWall
+                                        ? wallModulation(frameImage(sl.image, f), detagged[s][f], endo, epi, minSpacing)
+                                        : tagModulation(frameImage(sl.image, f), detagged[s][f]);
       const auto responses = gaborTagResponses(modulation, fam, o.gabor);
       if (first) {
         first = false;

@@ -1,5 +1,9 @@
 #include "tagmesh/segmentation/WallConfinement.h"
 
+#include "Fourier.h"
+
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -32,19 +36,55 @@ std::vector<char> inside(const Contour2D& c, int w, int h)
   return m;
 }
 
-} // namespace
-
-FloatImage confinedToWall(const FloatImage& modulation, const Contour2D& endo, const Contour2D& epi)
+std::vector<char> wallMask(const Contour2D& endo, const Contour2D& epi, int w, int h)
 {
-  if (epi.empty())
-    return modulation;
-  const int w = modulation.columns, h = modulation.rows;
   std::vector<char> wall = inside(epi, w, h);
   if (!endo.empty()) {
     const std::vector<char> cavity = inside(endo, w, h);
     for (std::size_t k = 0; k < wall.size(); ++k)
       wall[k] = wall[k] && !cavity[k];
   }
+  return wall;
+}
+
+} // namespace
+
+FloatImage wallModulation(const FloatImage& image, const FloatImage& detagged, const Contour2D& endo,
+                          const Contour2D& epi, double sigma)
+{
+  float top = 0;
+  for (float x : detagged.data)
+    top = std::max(top, x);
+  const float floor = 0.05f * top;
+  FloatImage level = detagged;
+  const int w = image.columns, h = image.rows;
+  const std::vector<char> wall = epi.empty() ? std::vector<char>() : wallMask(endo, epi, w, h);
+  if (std::find(wall.begin(), wall.end(), 1) != wall.end()) {
+    FloatImage masked(w, h), weight(w, h);
+    for (std::size_t k = 0; k < wall.size(); ++k)
+      if (wall[k]) {
+        masked.data[k] = detagged.data[k];
+        weight.data[k] = 1;
+      }
+    cv::Mat num = detail::toMat(masked), den = detail::toMat(weight);
+    cv::GaussianBlur(num, num, cv::Size(), sigma, sigma, cv::BORDER_CONSTANT);
+    cv::GaussianBlur(den, den, cv::Size(), sigma, sigma, cv::BORDER_CONSTANT);
+    const FloatImage n = detail::toFloatImage(num), d = detail::toFloatImage(den);
+    for (std::size_t k = 0; k < wall.size(); ++k)
+      if (wall[k] && d.data[k] > 1e-6f)
+        level.data[k] = n.data[k] / d.data[k];
+  }
+  FloatImage out = image;
+  for (std::size_t k = 0; k < out.data.size(); ++k)
+    out.data[k] = image.data[k] / std::max(level.data[k], floor);
+  return confinedToWall(out, endo, epi);
+}
+
+FloatImage confinedToWall(const FloatImage& modulation, const Contour2D& endo, const Contour2D& epi)
+{
+  if (epi.empty())
+    return modulation;
+  const std::vector<char> wall = wallMask(endo, epi, modulation.columns, modulation.rows);
   double sum = 0;
   std::size_t count = 0;
   for (std::size_t k = 0; k < wall.size(); ++k)

@@ -2,10 +2,12 @@
 // known.
 #include "tagmesh/segmentation/GaborFilterBank.h"
 #include "tagmesh/segmentation/TagCrossings.h"
+#include "tagmesh/segmentation/TagSuppression.h"
 #include "tagmesh/segmentation/WallConfinement.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace tagmesh;
@@ -124,4 +126,67 @@ TEST(WallConfinement, TheWallIsThePixelsTheMarkersInsideTestPutsInIt)
       EXPECT_EQ(out.at(u, v) == img.at(u, v), in) << u << "," << v;
     }
   EXPECT_GT(wall, 400);
+}
+
+TEST(WallConfinement, TheWallsOwnLevelLeavesNoEdgeInTheModulationNorPullOnTheCrossingsBesideIt)
+{
+  // A tagged wall (radii 10 to 24 about (48, 48), level 100) between untagged bright blood
+  // (300) and dark surroundings (30), de-tagged by the notches the segmentation uses. Divided
+  // by the de-tagged image, the wall's pixels beside the blood dip and those beside the
+  // surroundings rise (its edges are blurred across the tags); divided by the wall's own
+  // level they are the tags alone, and Newton finds the crossings a pixel or two inside
+  // either edge where they are.
+  const int n = 96;
+  const double spacing = 6;
+  const Eigen::Vector2d c(48.3, 47.6);
+  const auto tags = [&](double u, double v) {
+    return 0.2 + 0.8 * std::abs(std::sin(M_PI * (u - 1.7) / spacing)) * std::abs(std::sin(M_PI * (v - 2.9) / spacing));
+  };
+  FloatImage img(n, n);
+  for (int v = 0; v < n; ++v)
+    for (int u = 0; u < n; ++u) {
+      const double r = std::hypot(u - c.x(), v - c.y());
+      img.at(u, v) = static_cast<float>(r < 10 ? 300 : r <= 24 ? 100 * tags(u, v) : 30);
+    }
+  const std::vector<TagFamily> fam = {{spacing, 0.0}, {spacing, 90.0}};
+  const FloatImage detagged = suppressTags(img, fam);
+  const Contour2D endo = circleContour(c, 10), epi = circleContour(c, 24);
+  FloatImage divided = img;
+  for (std::size_t k = 0; k < img.data.size(); ++k)
+    divided.data[k] = img.data[k] / detagged.data[k];
+  const FloatImage before = confinedToWall(divided, endo, epi);
+  const FloatImage after = wallModulation(img, detagged, endo, epi, spacing);
+  // Each modulation against the tags, scaled by its median ratio to them over the wall.
+  std::vector<double> ratioBefore, ratioAfter;
+  for (int v = 0; v < n; ++v)
+    for (int u = 0; u < n; ++u)
+      if (insideMyocardium(endo, epi, Eigen::Vector2d(u, v))) {
+        ratioBefore.push_back(before.at(u, v) / tags(u, v));
+        ratioAfter.push_back(after.at(u, v) / tags(u, v));
+      }
+  const auto spread = [](std::vector<double> x) {
+    std::sort(x.begin(), x.end());
+    return (x.back() - x.front()) / x[x.size() / 2];
+  };
+  EXPECT_LT(spread(ratioAfter), 0.2);
+  EXPECT_GT(spread(ratioBefore), 1.0);
+  // Crossings 1-2 px inside each edge, Newton from half a pixel off.
+  const auto rb = gaborTagResponses(before, fam), ra = gaborTagResponses(after, fam);
+  double worstBefore = 0, worstAfter = 0;
+  int crossings = 0;
+  for (int a = -8; a <= 8; ++a)
+    for (int b = -8; b <= 8; ++b) {
+      const Eigen::Vector2d q(1.7 + spacing * a, 2.9 + spacing * b);
+      const double r = (q - c).norm();
+      if (!((r > 10.8 && r < 13) || (r > 21 && r < 23.2)))
+        continue;
+      ++crossings;
+      for (auto [resp, worst] : {std::pair{&rb, &worstBefore}, std::pair{&ra, &worstAfter}}) {
+        Eigen::Vector2d p = q + Eigen::Vector2d(0.5, -0.5);
+        *worst = std::max(*worst, refineTagCrossing((*resp)[0], (*resp)[1], p) ? (p - q).norm() : INFINITY);
+      }
+    }
+  ASSERT_GE(crossings, 5);
+  EXPECT_LT(worstAfter, 0.2);
+  EXPECT_LT(worstAfter, 0.75 * worstBefore);
 }
