@@ -39,20 +39,6 @@ void appendContour(std::vector<ContourPoint>& out, const StudyImage& s, int fram
   }
 }
 
-// The image divided by its de-tagged version: the tag modulation alone, so that edges of the
-// anatomy (bright blood against the wall) do not pull the Gabor phase near the boundaries.
-FloatImage tagModulation(const FloatImage& image, const FloatImage& detagged)
-{
-  float top = 0;
-  for (float x : detagged.data)
-    top = std::max(top, x);
-  const float floor = 0.05f * top;
-  FloatImage out = image;
-  for (std::size_t k = 0; k < out.data.size(); ++k)
-    out.data[k] = image.data[k] / std::max(detagged.data[k], floor);
-  return out;
-}
-
 // Median distance (mm) between the epicardium and the endocardium along their shared rays.
 double wallThicknessMm(const ShortAxisBoundary& b, double pixelMm)
 {

@@ -47,15 +47,29 @@ std::vector<char> wallMask(const Contour2D& endo, const Contour2D& epi, int w, i
   return wall;
 }
 
+// `image` over `level`, floored at 5 % of `reference`'s maximum.
+FloatImage dividedBy(const FloatImage& image, const FloatImage& level, const FloatImage& reference)
+{
+  float top = 0;
+  for (float x : reference.data)
+    top = std::max(top, x);
+  const float floor = 0.05f * top;
+  FloatImage out = image;
+  for (std::size_t k = 0; k < out.data.size(); ++k)
+    out.data[k] = image.data[k] / std::max(level.data[k], floor);
+  return out;
+}
+
 } // namespace
+
+FloatImage tagModulation(const FloatImage& image, const FloatImage& detagged)
+{
+  return dividedBy(image, detagged, detagged);
+}
 
 FloatImage wallModulation(const FloatImage& image, const FloatImage& detagged, const Contour2D& endo,
                           const Contour2D& epi, double sigma)
 {
-  float top = 0;
-  for (float x : detagged.data)
-    top = std::max(top, x);
-  const float floor = 0.05f * top;
   FloatImage level = detagged;
   const int w = image.columns, h = image.rows;
   const std::vector<char> wall = epi.empty() ? std::vector<char>() : wallMask(endo, epi, w, h);
@@ -74,10 +88,7 @@ FloatImage wallModulation(const FloatImage& image, const FloatImage& detagged, c
       if (wall[k] && d.data[k] > 1e-6f)
         level.data[k] = n.data[k] / d.data[k];
   }
-  FloatImage out = image;
-  for (std::size_t k = 0; k < out.data.size(); ++k)
-    out.data[k] = image.data[k] / std::max(level.data[k], floor);
-  return confinedToWall(out, endo, epi);
+  return confinedToWall(dividedBy(image, level, detagged), endo, epi);
 }
 
 FloatImage confinedToWall(const FloatImage& modulation, const Contour2D& endo, const Contour2D& epi)

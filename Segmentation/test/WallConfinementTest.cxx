@@ -151,10 +151,7 @@ TEST(WallConfinement, TheWallsOwnLevelLeavesNoEdgeInTheModulationNorPullOnTheCro
   const std::vector<TagFamily> fam = {{spacing, 0.0}, {spacing, 90.0}};
   const FloatImage detagged = suppressTags(img, fam);
   const Contour2D endo = circleContour(c, 10), epi = circleContour(c, 24);
-  FloatImage divided = img;
-  for (std::size_t k = 0; k < img.data.size(); ++k)
-    divided.data[k] = img.data[k] / detagged.data[k];
-  const FloatImage before = confinedToWall(divided, endo, epi);
+  const FloatImage before = confinedToWall(tagModulation(img, detagged), endo, epi);
   const FloatImage after = wallModulation(img, detagged, endo, epi, spacing);
   // Each modulation against the tags, scaled by its median ratio to them over the wall.
   std::vector<double> ratioBefore, ratioAfter;

@@ -15,13 +15,18 @@ namespace tagmesh {
 /// empty epicardium, or no pixel in the wall, returns the image unchanged.
 FloatImage confinedToWall(const FloatImage& modulation, const Contour2D& endo, const Contour2D& epi);
 
+/// The image divided by its de-tagged version (floored at 5 % of its maximum): the tag
+/// modulation alone, so that edges of the anatomy (bright blood against the wall) do not
+/// pull the Gabor phase near the boundaries.
+FloatImage tagModulation(const FloatImage& image, const FloatImage& detagged);
+
 /// The tag modulation of the wall alone: `image` divided by the wall's own level (the
 /// de-tagged image averaged over the wall's pixels only, Gaussian weights of `sigma` px),
 /// then confined to the wall as above. Divided by the de-tagged image itself, whose edges are
 /// blurred across the tags, the wall's pixels next to brighter blood or fat dipped and those
 /// next to darker lung rose: an edge of the modulation's own whose Gabor response pulled the
 /// crossings near the wall's edges towards its middle. An empty epicardium, or no pixel in
-/// the wall, gives `image` divided by `detagged` (floored at 5 % of its maximum).
+/// the wall, gives tagModulation.
 FloatImage wallModulation(const FloatImage& image, const FloatImage& detagged, const Contour2D& endo,
                           const Contour2D& epi, double sigma);
 
