@@ -60,42 +60,9 @@ FloatImage dividedBy(const FloatImage& image, const FloatImage& level, const Flo
   return out;
 }
 
-} // namespace
-
-FloatImage tagModulation(const FloatImage& image, const FloatImage& detagged)
+// `modulation` with every pixel off `wall` at the mean over it (unchanged when it is empty).
+FloatImage confinedTo(const FloatImage& modulation, const std::vector<char>& wall)
 {
-  return dividedBy(image, detagged, detagged);
-}
-
-FloatImage wallModulation(const FloatImage& image, const FloatImage& detagged, const Contour2D& endo,
-                          const Contour2D& epi, double sigma)
-{
-  FloatImage level = detagged;
-  const int w = image.columns, h = image.rows;
-  const std::vector<char> wall = epi.empty() ? std::vector<char>() : wallMask(endo, epi, w, h);
-  if (std::find(wall.begin(), wall.end(), 1) != wall.end()) {
-    FloatImage masked(w, h), weight(w, h);
-    for (std::size_t k = 0; k < wall.size(); ++k)
-      if (wall[k]) {
-        masked.data[k] = detagged.data[k];
-        weight.data[k] = 1;
-      }
-    cv::Mat num = detail::toMat(masked), den = detail::toMat(weight);
-    cv::GaussianBlur(num, num, cv::Size(), sigma, sigma, cv::BORDER_CONSTANT);
-    cv::GaussianBlur(den, den, cv::Size(), sigma, sigma, cv::BORDER_CONSTANT);
-    const FloatImage n = detail::toFloatImage(num), d = detail::toFloatImage(den);
-    for (std::size_t k = 0; k < wall.size(); ++k)
-      if (wall[k] && d.data[k] > 1e-6f)
-        level.data[k] = n.data[k] / d.data[k];
-  }
-  return confinedToWall(dividedBy(image, level, detagged), endo, epi);
-}
-
-FloatImage confinedToWall(const FloatImage& modulation, const Contour2D& endo, const Contour2D& epi)
-{
-  if (epi.empty())
-    return modulation;
-  const std::vector<char> wall = wallMask(endo, epi, modulation.columns, modulation.rows);
   double sum = 0;
   std::size_t count = 0;
   for (std::size_t k = 0; k < wall.size(); ++k)
@@ -111,6 +78,46 @@ FloatImage confinedToWall(const FloatImage& modulation, const Contour2D& endo, c
     if (!wall[k])
       out.data[k] = mean;
   return out;
+}
+
+} // namespace
+
+FloatImage tagModulation(const FloatImage& image, const FloatImage& detagged)
+{
+  return dividedBy(image, detagged, detagged);
+}
+
+FloatImage wallModulation(const FloatImage& image, const FloatImage& detagged, const Contour2D& endo,
+                          const Contour2D& epi, double sigma)
+{
+  if (epi.empty())
+    return tagModulation(image, detagged);
+  FloatImage level = detagged;
+  const int w = image.columns, h = image.rows;
+  const std::vector<char> wall = wallMask(endo, epi, w, h);
+  if (std::find(wall.begin(), wall.end(), 1) != wall.end()) {
+    FloatImage masked(w, h), weight(w, h);
+    for (std::size_t k = 0; k < wall.size(); ++k)
+      if (wall[k]) {
+        masked.data[k] = detagged.data[k];
+        weight.data[k] = 1;
+      }
+    cv::Mat num = detail::toMat(masked), den = detail::toMat(weight);
+    cv::GaussianBlur(num, num, cv::Size(), sigma, sigma, cv::BORDER_CONSTANT);
+    cv::GaussianBlur(den, den, cv::Size(), sigma, sigma, cv::BORDER_CONSTANT);
+    const FloatImage n = detail::toFloatImage(num), d = detail::toFloatImage(den);
+    for (std::size_t k = 0; k < wall.size(); ++k)
+      if (wall[k] && d.data[k] > 1e-6f)
+        level.data[k] = n.data[k] / d.data[k];
+  }
+  return confinedTo(dividedBy(image, level, detagged), wall); // the wall found once for both
+}
+
+FloatImage confinedToWall(const FloatImage& modulation, const Contour2D& endo, const Contour2D& epi)
+{
+  if (epi.empty())
+    return modulation;
+  return confinedTo(modulation, wallMask(endo, epi, modulation.columns, modulation.rows));
 }
 
 } // namespace tagmesh
