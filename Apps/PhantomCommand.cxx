@@ -19,7 +19,7 @@ void addPhantomCommand(CLI::App& app, const GlobalOptions& global)
     phantom::PhantomOptions o;
     bool noTags = false;
     std::vector<int> matrix{144};
-    std::string contrast = "tagged", realism = "none";
+    std::string contrast = "tagged", realism = "none", slabProfile = "refined";
     double baseDescent = 10;
   };
   auto args = std::make_shared<Args>();
@@ -42,6 +42,11 @@ void addPhantomCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("--variation", args->o.variation, "Non-rigid subject variation (0 = generic shape)")
       ->capture_default_str();
   cmd->add_flag("--no-tags", args->noTags, "Untagged cine images");
+  cmd->add_option("--slab-profile", args->slabProfile,
+                  "Slice profile: refined (12 heights through the slab where a boundary crosses it), or quarters "
+                  "(4 heights everywhere, as ExampleData was written)")
+      ->check(CLI::IsMember({"refined", "quarters"}))
+      ->capture_default_str();
   // Realism (docs/phantom.md, "Realism options"); --realism high turns on all but --contrast.
   cmd->add_option("--realism", args->realism, "Preset: none, or high (every realism option at its preset value "
                                               "unless given)")
@@ -71,6 +76,7 @@ void addPhantomCommand(CLI::App& app, const GlobalOptions& global)
     args->o.matrix = args->matrix.at(0);
     args->o.matrixRows = args->matrix.size() > 1 ? args->matrix[1] : 0;
     args->o.contrast = phantom::parseContrast(args->contrast);
+    args->o.refinedSlab = phantom::parseSlabProfile(args->slabProfile);
     if (descent->count() > 0)
       args->o.baseDescent = args->baseDescent;
     if (args->realism == "high")

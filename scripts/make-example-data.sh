@@ -5,5 +5,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --build build --target tagmesh
 rm -rf ExampleData/study
-build/Apps/tagmesh phantom -o ExampleData/study --seed 1
+build/Apps/tagmesh phantom -o ExampleData/study --seed 1 --slab-profile quarters
 build/Apps/tagmesh generic-model -o ExampleData/lv_model.vtp --vertices 2800

@@ -58,7 +58,7 @@ TEST(ApicalCap, TheStacksLastSliceGetsItsDiskOfMyocardiumAndItsMarkers)
       found += d > 0;
     EXPECT_GE(found, 8) << "cap frames with contours";
     std::sort(dice.begin(), dice.end());
-    EXPECT_GE(dice[dice.size() / 2], 0.9); // 0.919-0.963 on these seeds; by its edges alone 0.6-0.93
+    EXPECT_GE(dice[dice.size() / 2], 0.9); // 0.946-0.968 on these seeds; by its edges alone 0.6-0.93
     for (const ContourPoint& c : s.result.contours)
       EXPECT_FALSE(c.slice == "SA09" && c.label == "endo") << "frame " << c.frame;
     int reference = 0, result = 0, matched = 0;

@@ -4,27 +4,68 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 namespace tagmesh::phantom {
 
-std::vector<double> renderSignal(const Anatomy& anatomy, const ImagingPlan& plan, const PlannedSlice& slice, double t)
+namespace {
+
+// The slice profile's mean signal at in-plane point p over `heights` evenly spaced heights
+// through the slab, those of `only` (indices) when given.
+double slabSum(const Anatomy& anatomy, const ImagingPlan& plan, const PlannedSlice& slice, double t,
+               const Eigen::Vector3d& p, const Eigen::Vector3d& n, int heights, std::initializer_list<int> only,
+               double* spread = nullptr)
+{
+  double sum = 0, lo = 1e300, hi = -1e300;
+  const auto add = [&](int j) {
+    const double s = anatomy.signal(p + ((j + 0.5) / heights - 0.5) * slice.geometry.thickness * n, t, plan, slice);
+    sum += s, lo = std::min(lo, s), hi = std::max(hi, s);
+  };
+  if (only.size() > 0)
+    for (int j : only)
+      add(j);
+  else
+    for (int j = 0; j < heights; ++j)
+      add(j);
+  if (spread)
+    *spread = hi - lo;
+  return sum;
+}
+
+// Refined: 4 of the slab's twelfths, the outermost two and two in the middle, and where they
+// differ (a boundary crosses the slab) all 12, so the partial volume follows where the
+// boundary crosses to a twelfth of the slab. Quarters: the middles of its quarters, which
+// make every boundary within a quarter of the slab look alike (and miss the outer eighths).
+double slabMean(const Anatomy& anatomy, const ImagingPlan& plan, const PlannedSlice& slice, double t,
+                const Eigen::Vector3d& p, const Eigen::Vector3d& n, bool refined)
+{
+  if (!refined)
+    return slabSum(anatomy, plan, slice, t, p, n, 4, {}) / 4;
+  constexpr double kSpread = 0.01; // 10 grey levels, under the noise at any SNR up to 30
+  double spread = 0;
+  const double coarse = slabSum(anatomy, plan, slice, t, p, n, 12, {0, 4, 7, 11}, &spread);
+  if (spread <= kSpread)
+    return coarse / 4;
+  return (coarse + slabSum(anatomy, plan, slice, t, p, n, 12, {1, 2, 3, 5, 6, 8, 9, 10})) / 12;
+}
+
+} // namespace
+
+std::vector<double> renderSignal(const Anatomy& anatomy, const ImagingPlan& plan, const PlannedSlice& slice, double t,
+                                 bool refinedSlab)
 {
   const SliceGeometry& g = slice.geometry;
-  constexpr int kInPlane = 2, kThrough = 4;
+  constexpr int kInPlane = 2;
   const Eigen::Vector3d n = g.normal();
   std::vector<double> out(static_cast<std::size_t>(g.columns) * g.rows);
   for (int v = 0; v < g.rows; ++v)
     for (int u = 0; u < g.columns; ++u) {
       double sum = 0;
       for (int b = 0; b < kInPlane; ++b)
-        for (int a = 0; a < kInPlane; ++a) {
-          const Eigen::Vector3d p = g.toPatient(u + (a + 0.5) / kInPlane - 0.5, v + (b + 0.5) / kInPlane - 0.5);
-          for (int k = 0; k < kThrough; ++k) {
-            const double w = ((k + 0.5) / kThrough - 0.5) * g.thickness;
-            sum += anatomy.signal(p + w * n, t, plan, slice);
-          }
-        }
-      out[static_cast<std::size_t>(v) * g.columns + u] = sum / (kInPlane * kInPlane * kThrough);
+        for (int a = 0; a < kInPlane; ++a)
+          sum += slabMean(anatomy, plan, slice, t,
+                          g.toPatient(u + (a + 0.5) / kInPlane - 0.5, v + (b + 0.5) / kInPlane - 0.5), n, refinedSlab);
+      out[static_cast<std::size_t>(v) * g.columns + u] = sum / (kInPlane * kInPlane);
     }
   return out;
 }

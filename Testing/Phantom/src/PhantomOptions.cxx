@@ -65,6 +65,8 @@ std::map<std::string, std::string> PhantomOptions::toMap() const
           {"matrix", std::to_string(matrix)},
           {"rr_interval_ms", formatNumber(rrInterval, 4)},
           {"variation", formatNumber(variation, 4)}};
+  if (refinedSlab)
+    m["slab_profile"] = slabProfileName(true);
   // Realism keys only when on, so that the plain phantom's study.json stays as it was.
   if (rows() != matrix)
     m["matrix_rows"] = std::to_string(rows());
@@ -111,6 +113,15 @@ Contrast parseContrast(const std::string& text)
   if (text == "cine")
     return Contrast::Cine;
   throw Error("option --contrast: expected tagged or cine, found " + text);
+}
+
+std::string slabProfileName(bool refined) { return refined ? "refined" : "quarters"; }
+
+bool parseSlabProfile(const std::string& text)
+{
+  if (text == "refined" || text == "quarters")
+    return text == "refined";
+  throw Error("option --slab-profile: expected refined or quarters, found " + text);
 }
 
 } // namespace tagmesh::phantom

@@ -56,7 +56,7 @@ std::vector<SliceImage> renderImages(const Anatomy& anatomy, const ImagingPlan& 
     for (int job; (job = next++) < total;) {
       const int s = job / static_cast<int>(plan.triggerTimes.size());
       const int f = job % static_cast<int>(plan.triggerTimes.size());
-      auto signal = renderSignal(anatomy, plan, plan.slices[s], plan.triggerTimes[f]);
+      auto signal = renderSignal(anatomy, plan, plan.slices[s], plan.triggerTimes[f], o.refinedSlab);
       if (coil)
         applyCoilField(*coil, plan.slices[s].geometry, signal);
       images[s].frames[f] = addNoiseAndQuantize(signal, o.snr, hashSeed(o.seed, 0x1ae6e + s, f), o.contrast);

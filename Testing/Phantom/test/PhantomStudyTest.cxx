@@ -52,8 +52,9 @@ PhantomOptions exampleOptions(const StudyManifest& m)
   o.matrix = std::stoi(g.at("matrix"));
   o.rrInterval = std::stod(g.at("rr_interval_ms"));
   o.variation = std::stod(g.at("variation"));
-  // Realism keys are recorded only when on.
+  // Realism keys are recorded only when on; slab_profile only since there were two.
   auto has = [&](const char* key) { return g.count(key) > 0; };
+  o.refinedSlab = has("slab_profile") && parseSlabProfile(g.at("slab_profile"));
   if (has("matrix_rows"))
     o.matrixRows = std::stoi(g.at("matrix_rows"));
   if (has("misregistration_mm"))

@@ -479,7 +479,7 @@ TEST(PhantomRealism, BloodTagsWashOutWithinNFramesAndBendWithTheFlow)
     const PlannedSlice& la = plan.slices.back();
     const SliceGeometry& g = la.geometry;
     const double t = plan.triggerTimes[frame];
-    const std::vector<double> s = renderSignal(anatomy, plan, la, t);
+    const std::vector<double> s = renderSignal(anatomy, plan, la, t, true);
     const Eigen::MatrixX2d pool = planeMm(truthContour(h, la, t, Wall::Endo), g); // open curve, closed here
     auto inPool = [&](int u, int v) {
       const Eigen::Vector2d p = pixelMm(g, u, v);

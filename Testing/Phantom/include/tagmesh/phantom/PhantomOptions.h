@@ -29,6 +29,8 @@ struct PhantomOptions {
   int matrixRows = 0;           ///< image rows; 0 = same as `matrix`
   double rrInterval = 800.0;    ///< ms
   double variation = 1.0;       ///< scale of the subject's non-rigid variation (0 = generic shape)
+  bool refinedSlab = true;      ///< slice profile: 12 heights where a boundary crosses the slab; false: 4
+                                ///< everywhere (studies written before, ExampleData among them)
 
   // Realism (0 / false / unset: off, the output of the plain phantom).
   double misregistration = 0;   ///< mm: each slice's heart shifted in-plane by up to this (breath-holds)
@@ -46,7 +48,8 @@ struct PhantomOptions {
   /// Throws tagmesh::Error naming the option for nonsense values.
   void validate() const;
   /// The options as text key/values (recorded in study.json so a study can be regenerated);
-  /// the realism keys appear only when they differ from their defaults.
+  /// the realism keys appear only when they differ from their defaults; slab_profile only
+  /// when refined (a study.json without it was written with 4 heights).
   std::map<std::string, std::string> toMap() const;
 };
 
@@ -55,6 +58,11 @@ struct PhantomOptions {
 /// descent 10 mm), except the options for which `given(flag)` is true (set explicitly on the
 /// command line, e.g. "--misregistration"). Contrast and matrix are left as they are.
 void applyRealismHigh(PhantomOptions& o, const std::function<bool(const std::string& flag)>& given);
+
+/// "refined" / "quarters" (PhantomOptions::refinedSlab); parseSlabProfile throws tagmesh::Error
+/// naming --slab-profile for anything else.
+std::string slabProfileName(bool refined);
+bool parseSlabProfile(const std::string& text);
 
 /// "tagged" / "cine"; parseContrast throws tagmesh::Error naming --contrast for anything else.
 std::string contrastName(Contrast c);
