@@ -295,11 +295,9 @@ TEST(FitCommand, UnsureSlicesAreLeftOutOfTheFitAndNamed)
   // unsure of (its epicardial area jumps between frames): the fit leaves it out, says so in
   // summary.json and the report, and pairs no landmark on it; with --use-unsure-slices it
   // is fitted, and marked used. (Seed 31's basal slice, unsure at Dice 0.78-0.91 before the
-  // epicardium stopped crossing fat, is now sure at 0.91-0.98.) Rendered with 4 heights
-  // through the slab, as when the case was found: with 12, SA07 is sure (Dice 0.935).
+  // epicardium stopped crossing fat, is now sure at 0.91-0.98.)
   const fs::path dir = test::tempDir("fit-unsure");
-  ASSERT_EQ(test::runTagmesh("phantom --realism high --seed 39 --frames 4 --matrix 160 --pixel-size 1.8 "
-                             "--slab-profile quarters -o " +
+  ASSERT_EQ(test::runTagmesh("phantom --realism high --seed 39 --frames 4 --matrix 160 --pixel-size 1.8 -o " +
                              (dir / "study").string()).exitCode, 0);
   for (const bool use : {false, true}) {
     const fs::path out = dir / (use ? "with" : "without");

@@ -52,13 +52,11 @@ TEST(SegmentCommand, WritesTablesPointSetAndPictures)
 
 TEST(SegmentCommand, SlicesOnTheWrongStructureAreNamedUnsure)
 {
-  // A small heart with every realism option, rendered with 4 heights through the slab: the
-  // contours of its apical slice SA06 miss the wall (Dice about 0.1). It is named in
-  // unsure_slices; the slices of Dice >= 0.92 are not. (With 12 heights where a boundary
-  // crosses the slab, the default, seeds 1-21 of these studies have no slice under 0.88.)
+  // A small heart with every realism option: the contours of its apical slice SA06 miss the
+  // wall (Dice about 0.15). It is named in unsure_slices; the slices of Dice >= 0.92 are not.
+  // (Of seeds 1-21 of these studies it is the one slice under 0.88.)
   const fs::path dir = test::tempDir("segment-unsure");
-  ASSERT_EQ(test::runTagmesh("phantom --realism high --seed 21 --frames 4 --matrix 160 --pixel-size 1.8 "
-                             "--slab-profile quarters -o " +
+  ASSERT_EQ(test::runTagmesh("phantom --realism high --seed 21 --frames 4 --matrix 160 --pixel-size 1.8 -o " +
                              (dir / "study").string()).exitCode, 0);
   const auto r = test::runTagmesh("segment " + (dir / "study").string() + " --no-pictures -o " + (dir / "out").string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
