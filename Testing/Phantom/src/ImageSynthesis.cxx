@@ -4,49 +4,36 @@
 
 #include <algorithm>
 #include <cmath>
-#include <initializer_list>
 
 namespace tagmesh::phantom {
 
 namespace {
 
-// The slice profile's mean signal at in-plane point p over `heights` evenly spaced heights
-// through the slab, those of `only` (indices) when given.
-double slabSum(const Anatomy& anatomy, const ImagingPlan& plan, const PlannedSlice& slice, double t,
-               const Eigen::Vector3d& p, const Eigen::Vector3d& n, int heights, std::initializer_list<int> only,
-               double* spread = nullptr)
-{
-  double sum = 0, lo = 1e300, hi = -1e300;
-  const auto add = [&](int j) {
-    const double s = anatomy.signal(p + ((j + 0.5) / heights - 0.5) * slice.geometry.thickness * n, t, plan, slice);
-    sum += s, lo = std::min(lo, s), hi = std::max(hi, s);
-  };
-  if (only.size() > 0)
-    for (int j : only)
-      add(j);
-  else
-    for (int j = 0; j < heights; ++j)
-      add(j);
-  if (spread)
-    *spread = hi - lo;
-  return sum;
-}
-
-// Refined: 4 of the slab's twelfths, the outermost two and two in the middle, and where they
-// differ (a boundary crosses the slab) all 12, so the partial volume follows where the
-// boundary crosses to a twelfth of the slab. Quarters: the middles of its quarters, which
-// make every boundary within a quarter of the slab look alike (and miss the outer eighths).
+// The slice profile's mean signal at in-plane point p. Refined: 4 of the slab's twelfths, the
+// outermost two and two in the middle, and where they differ (a boundary crosses the slab)
+// all 12, so the partial volume follows where the boundary crosses to a twelfth of the slab.
+// Quarters: the middles of its quarters, which make every boundary within a quarter of the
+// slab look alike (and miss the outer eighths).
 double slabMean(const Anatomy& anatomy, const ImagingPlan& plan, const PlannedSlice& slice, double t,
                 const Eigen::Vector3d& p, const Eigen::Vector3d& n, bool refined)
 {
+  const auto at = [&](int j, int heights) {
+    return anatomy.signal(p + ((j + 0.5) / heights - 0.5) * slice.geometry.thickness * n, t, plan, slice);
+  };
   if (!refined)
-    return slabSum(anatomy, plan, slice, t, p, n, 4, {}) / 4;
+    return (at(0, 4) + at(1, 4) + at(2, 4) + at(3, 4)) / 4;
   constexpr double kSpread = 0.01; // 10 grey levels, under the noise at any SNR up to 30
-  double spread = 0;
-  const double coarse = slabSum(anatomy, plan, slice, t, p, n, 12, {0, 4, 7, 11}, &spread);
-  if (spread <= kSpread)
+  double coarse = 0, lo = 1e300, hi = -1e300;
+  for (int j : {0, 4, 7, 11}) {
+    const double s = at(j, 12);
+    coarse += s, lo = std::min(lo, s), hi = std::max(hi, s);
+  }
+  if (hi - lo <= kSpread)
     return coarse / 4;
-  return (coarse + slabSum(anatomy, plan, slice, t, p, n, 12, {1, 2, 3, 5, 6, 8, 9, 10})) / 12;
+  double rest = 0;
+  for (int j : {1, 2, 3, 5, 6, 8, 9, 10})
+    rest += at(j, 12);
+  return (coarse + rest) / 12;
 }
 
 } // namespace

@@ -1,8 +1,8 @@
 #pragma once
 // Image formation of one slice frame: each pixel averages the signal over its in-plane area
 // (2 x 2 samples) and the slice profile (4 heights through the thickness, 12 where a boundary
-// crosses the slab: partial volume and through-plane averaging), then gets Rician noise (magnitude of complex Gaussian noise)
-// and is stored as a 12-bit value (signal 1.0 = 1000).
+// crosses the slab: partial volume and through-plane averaging), then gets Rician noise
+// (magnitude of complex Gaussian noise) and is stored as a 12-bit value (signal 1.0 = 1000).
 #include "tagmesh/phantom/Anatomy.h"
 #include "tagmesh/phantom/ImagingPlan.h"
 
