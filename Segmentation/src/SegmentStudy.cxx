@@ -192,7 +192,7 @@ std::optional<CapPrior> capPrior(std::size_t i, std::size_t j, std::size_t h, in
 // boundaries become the caps, their reasons are cleared and their tags followed.
 void keepApicalCaps(const std::vector<std::size_t>& order, const std::vector<SliceGeometry>& geometry,
                     const std::vector<std::size_t>& sa, const std::vector<std::vector<FloatImage>>& detagged,
-                    const ShortAxisBoundaryOptions& bo, const ApicalCapOptions& co,
+                    const std::vector<bool>& tagged, const ShortAxisBoundaryOptions& bo, const ApicalCapOptions& co,
                     std::vector<std::vector<ShortAxisBoundary>>& bounds,
                     std::vector<std::vector<const char*>>& reasons, std::vector<std::vector<bool>>& dim)
 {
@@ -200,7 +200,9 @@ void keepApicalCaps(const std::vector<std::size_t>& order, const std::vector<Sli
   std::map<std::size_t, std::map<int, ShortAxisBoundary>> caps; // by slice, by frame
   std::map<std::size_t, std::map<int, CapNeighbour>> missed;    // frames without a prior
   auto search = [&](std::size_t i, int f, const CapPrior& p) {
-    std::optional<ShortAxisBoundary> cap = apicalCap(detagged[sa[i]][f], p.from, geometry[i].pixelMm(), p.neighbour, bo, co);
+    ShortAxisBoundaryOptions so = bo;
+    so.epicardialEdgeScale = bo.epicardialEdgeScale || tagged[i];
+    std::optional<ShortAxisBoundary> cap = apicalCap(detagged[sa[i]][f], p.from, geometry[i].pixelMm(), p.neighbour, so, co);
     if (cap)
       caps[i][f] = std::move(*cap);
   };
@@ -465,9 +467,11 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       previous = &drawn->second;
     const Eigen::Vector2d c = previous && !previous->endo.empty() ? contourCentroid(previous->endo)
                                                                   : (previous ? previous->centre : *centres[i]);
-    ShortAxisBoundaryOptions untagged = bo; // the half-level bias is modelled without tags
-    untagged.halfLevelBias = bo.halfLevelBias && out.slices[sa[i]].families.empty();
-    bounds[i][f] = shortAxisBoundary(detagged[sa[i]][f], c, study.slices[sa[i]].image.geometry.pixelMm(), untagged, previous);
+    ShortAxisBoundaryOptions so = bo; // the half-level bias is modelled without tags
+    const bool tagged = !out.slices[sa[i]].families.empty();
+    so.halfLevelBias = bo.halfLevelBias && !tagged;
+    so.epicardialEdgeScale = bo.epicardialEdgeScale || tagged;
+    bounds[i][f] = shortAxisBoundary(detagged[sa[i]][f], c, study.slices[sa[i]].image.geometry.pixelMm(), so, previous);
     if (drawn != given[i].end()) {
       bounds[i][f].endo = drawn->second.endo;
       bounds[i][f].epi = drawn->second.epi;
@@ -562,8 +566,12 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     }
     keepBetweenLVSlices(reasons, stackOrder);
   }
-  if (o.apicalCaps)
-    keepApicalCaps(stackOrder, geometry, sa, detagged, o.boundary, o.apicalCap, bounds, reasonsAt, dimAt);
+  if (o.apicalCaps) {
+    std::vector<bool> tagged(sa.size());
+    for (std::size_t i = 0; i < sa.size(); ++i)
+      tagged[i] = !out.slices[sa[i]].families.empty();
+    keepApicalCaps(stackOrder, geometry, sa, detagged, tagged, o.boundary, o.apicalCap, bounds, reasonsAt, dimAt);
+  }
   for (int f = 0; f < frames; ++f)
     for (std::size_t i = 0; i < sa.size(); ++i) {
       keep[i][f] = !reasonsAt[f][i];
@@ -668,6 +676,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
           origin = from + 0.4 * (*apex - from);
       }
       LongAxisBoundaryOptions lo = o.longAxis;
+      lo.rays.epicardialEdgeScale = lo.rays.epicardialEdgeScale || !out.slices[s].families.empty();
       lo.expectedWallMm = saWalls.empty() ? typicalWall : median(saWalls); // this frame's SA wall
       lo.thinWallRatio = o.thinWallRatio;
       const ShortAxisBoundary b = longAxisBoundary(detagged[s][f], origin, dir.normalized(), g.pixelMm(), lo,

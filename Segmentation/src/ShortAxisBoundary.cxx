@@ -212,6 +212,31 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
       layerBefore[k][n + 1] = closed + std::max(0.0, run * dr - o.brightWidthPx);
     }
   }
+  // The tail of the endocardial edge, where |gradient| still falls away from it (wide at wide
+  // tag spacings, blurred by the de-tagging notches), is no epicardial edge. A cap's from its
+  // least radius: the blur of a cavity ending within the slab.
+  std::vector<int> tailEnd(K);
+  for (int k = 0; k < K; ++k) {
+    int& e = tailEnd[k];
+    e = (o.cavity ? (hasPool ? endoPath[k] : 0) : t0) + 1;
+    while ((hasPool || !o.cavity) && e + 1 <= last[k] && std::abs(G[k][e + 1]) <= std::abs(G[k][e]))
+      ++e;
+  }
+  // With epicardialEdgeScale, the epicardium's edges on their own scale: its typical edge
+  // (the median over rays of the steepest sample in reach past that tail) gains 0.5, as a
+  // full blood/tissue step does at the endocardium.
+  double epiScale = gScale;
+  if (o.epicardialEdgeScale) {
+    std::vector<double> peaks;
+    for (int k = 0; k < K; ++k) {
+      const int n0 = hasPool ? endoPath[k] : 0;
+      double peak = 0;
+      for (int n = std::max(n0 + t0, tailEnd[k]); n <= std::min(n0 + tMax, last[k]); ++n)
+        peak = std::max(peak, std::abs(G[k][n]));
+      peaks.push_back(peak);
+    }
+    epiScale = std::clamp(2 * median(peaks), 1e-9, gScale);
+  }
   // Two passes: the second pulls each ray's thickness towards the first pass's median
   // thickness (myocardium is about as thick all round), against weak edges of neighbours.
   std::vector<int> wall;
@@ -221,18 +246,12 @@ ShortAxisBoundary shortAxisBoundary(const FloatImage& detagged, const Eigen::Vec
     for (int k = 0; k < K; ++k) {
       const int n0 = hasPool ? endoPath[k] : 0;
       const double prior = previous ? priorRadius(previous->epi, k) : -1.0;
-      // The tail of the endocardial edge, where |gradient| still falls away from it (wide
-      // at wide tag spacings, blurred by the de-tagging notches), is no epicardial edge.
-      // A cap's from its least radius: the blur of a cavity ending within the slab.
-      int tailEnd = (o.cavity ? n0 : t0) + 1;
-      while ((hasPool || !o.cavity) && tailEnd + 1 <= last[k] && std::abs(G[k][tailEnd + 1]) <= std::abs(G[k][tailEnd]))
-        ++tailEnd;
       for (int t = t0; t <= tMax && n0 + t <= last[k]; ++t) {
         const int n = n0 + t;
         if (prior > 0 && std::abs(n * dr - prior) > band)
           continue;
         const double g = std::abs(G[k][n]);
-        double c = -(n < tailEnd ? 0.25 * g : g) / gScale + layerBefore[k][n];
+        double c = -(n < tailEnd[k] ? 0.25 * g : g) / epiScale + layerBefore[k][n];
         if (typicalThickness > 0) {
           const double d = (t * across[k] - typicalThickness) / typicalThickness;
           c += o.thicknessWeight * d * d;

@@ -266,6 +266,43 @@ TEST(ShortAxisBoundary, FindsTheWallOfAnAnalyticRing)
   EXPECT_THROW(shortAxisBoundary(img, {-5, 48}, 1.0), Error);
 }
 
+TEST(ShortAxisBoundary, AWeakEpicardiumOffTheCavitysCentreIsFollowedRoundTheWall)
+{
+  // An apical slice cut obliquely: pool r < 6, the epicardium a circle of r = 13 whose centre
+  // lies 1.5 or 2.5 px off the pool's (the wall 4.5-8.5 px thick round it), against an outside
+  // whose step from the wall (liver, partial-volumed lung) is a sixth of the blood's. The
+  // epicardium follows its own circle, not the cavity's shape at a constant thickness: on the
+  // blood's edge scale it kept the full offset (1.5 px: first harmonic 1.46 px, worst ray 1.67)
+  // or, at 2.5 px, fell onto the endocardial edge (mean -4.9 px). Tagged slices are searched
+  // so (SegmentStudy).
+  auto step = [](double x) { return 0.5 * std::erfc(-x / M_SQRT2); }; // 0 to 1 over about 2 px
+  for (const double offset : {1.5, 2.5}) {
+    const Eigen::Vector2d pool(40.3, 39.8), epi(40.3 + offset, 39.8), centre(40, 40);
+    FloatImage img(80, 80);
+    for (int v = 0; v < 80; ++v)
+      for (int u = 0; u < 80; ++u) {
+        const double rp = (Eigen::Vector2d(u, v) - pool).norm(), re = (Eigen::Vector2d(u, v) - epi).norm();
+        img.at(u, v) = static_cast<float>(750 - 500 * step(rp - 6) - 80 * step(re - 13));
+      }
+    ShortAxisBoundaryOptions own;
+    own.epicardialEdgeScale = true;
+    const ShortAxisBoundary b = shortAxisBoundary(img, centre, 1.4, own);
+    ASSERT_FALSE(b.endo.empty());
+    double worst = 0, sum = 0, hc = 0, hs = 0;
+    for (const auto& p : b.epi.points) {
+      const double d = (p - epi).norm() - 13, a = std::atan2(p.y() - centre.y(), p.x() - centre.x());
+      worst = std::max(worst, std::abs(d));
+      sum += d;
+      hc += d * std::cos(a);
+      hs += d * std::sin(a);
+    }
+    const double n = b.epi.points.size();
+    EXPECT_NEAR(sum / n, 0.0, 0.25) << "offset " << offset;
+    EXPECT_LT(2 * std::hypot(hc, hs) / n, 0.5 * offset) << "offset " << offset; // measured 0.50, 1.15
+    EXPECT_LT(worst, 0.6 * offset) << "offset " << offset;                      // measured 0.67, 1.38
+  }
+}
+
 TEST(ShortAxisBoundary, EpicardiumIsTheWallsEdgeNotTheOuterEdgeOfFatBeyondIt)
 {
   // Blood r < 15, wall to 22, over half the circumference a fat layer to 27 (brighter than

@@ -292,12 +292,14 @@ TEST(FitCommand, TwiceGivesByteIdenticalOutputs)
 TEST(FitCommand, UnsureSlicesAreLeftOutOfTheFitAndNamed)
 {
   // A small heart with every realism option, whose apical slice SA07 the segmentation is
-  // unsure of (its epicardial area jumps between frames): the fit leaves it out, says so in
-  // summary.json and the report, and pairs no landmark on it; with --use-unsure-slices it
-  // is fitted, and marked used. (Seed 31's basal slice, unsure at Dice 0.78-0.91 before the
-  // epicardium stopped crossing fat, is now sure at 0.91-0.98.)
+  // unsure of (its epicardial area changes through the cycle as no wall does; Dice 0.91): the
+  // fit leaves it out, says so in summary.json and the report, and pairs no landmark on it;
+  // with --use-unsure-slices it is fitted, and marked used. (Seed 31's basal slice, unsure
+  // at Dice 0.78-0.91 before the epicardium stopped crossing fat, is now sure at 0.91-0.98;
+  // seed 39's SA07, unsure at 0.93 while its epicardial area jumped between frames, is sure
+  // at 0.93 since tagged epicardia are weighed on their own edge scale.)
   const fs::path dir = test::tempDir("fit-unsure");
-  ASSERT_EQ(test::runTagmesh("phantom --realism high --seed 39 --frames 4 --matrix 160 --pixel-size 1.8 -o " +
+  ASSERT_EQ(test::runTagmesh("phantom --realism high --seed 23 --frames 4 --matrix 160 --pixel-size 1.8 -o " +
                              (dir / "study").string()).exitCode, 0);
   for (const bool use : {false, true}) {
     const fs::path out = dir / (use ? "with" : "without");

@@ -43,6 +43,13 @@ struct ShortAxisBoundaryOptions {
   /// the edges move it as much again, the other way or the same, which a model without them
   /// does not show.
   bool halfLevelBias = true;
+  /// The epicardium's edges weighed on their own scale (its typical edge gains as much as a
+  /// full blood/tissue step), not on the blood's: for de-tagged images, whose wall against
+  /// lung or liver gained so little on the blood's scale that the path kept the
+  /// endocardium's shape at a constant thickness (an oblique apical epicardium 0.5-1 px
+  /// inside the truth where the wall is thick). Untagged cine basal epicardia moved 0.1-0.2 px
+  /// out with it, so it is off by default and on for tagged slices.
+  bool epicardialEdgeScale = false;
   /// False: an apical cap, solid myocardium with no pool to search for; the epicardium is
   /// then the edge out of the tissue around the centre, maxWallMm from it at most.
   bool cavity = true;
