@@ -184,6 +184,15 @@ std::optional<CapPrior> capPrior(std::size_t i, std::size_t j, std::size_t h, in
   return p;
 }
 
+// A slice's boundary search: on a tagged slice the epicardium's edges on their own scale, and
+// the endocardium's half-level bias not modelled (the model draws no tags).
+ShortAxisBoundaryOptions forSlice(ShortAxisBoundaryOptions o, bool tagged)
+{
+  o.halfLevelBias = o.halfLevelBias && !tagged;
+  o.epicardialEdgeScale = o.epicardialEdgeScale || tagged;
+  return o;
+}
+
 // SA slices left out as beyond the apex (or above the base) next to the apical end of the run
 // of slices that show the LV at a frame (its cavity the smaller end's): apical caps where they
 // show one at most frames of the cycle (the apex barely moves; a slice past it showed a "cap"
@@ -200,9 +209,8 @@ void keepApicalCaps(const std::vector<std::size_t>& order, const std::vector<Sli
   std::map<std::size_t, std::map<int, ShortAxisBoundary>> caps; // by slice, by frame
   std::map<std::size_t, std::map<int, CapNeighbour>> missed;    // frames without a prior
   auto search = [&](std::size_t i, int f, const CapPrior& p) {
-    ShortAxisBoundaryOptions so = bo;
-    so.epicardialEdgeScale = bo.epicardialEdgeScale || tagged[i];
-    std::optional<ShortAxisBoundary> cap = apicalCap(detagged[sa[i]][f], p.from, geometry[i].pixelMm(), p.neighbour, so, co);
+    std::optional<ShortAxisBoundary> cap =
+        apicalCap(detagged[sa[i]][f], p.from, geometry[i].pixelMm(), p.neighbour, forSlice(bo, tagged[i]), co);
     if (cap)
       caps[i][f] = std::move(*cap);
   };
@@ -467,11 +475,8 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       previous = &drawn->second;
     const Eigen::Vector2d c = previous && !previous->endo.empty() ? contourCentroid(previous->endo)
                                                                   : (previous ? previous->centre : *centres[i]);
-    ShortAxisBoundaryOptions so = bo; // the half-level bias is modelled without tags
-    const bool tagged = !out.slices[sa[i]].families.empty();
-    so.halfLevelBias = bo.halfLevelBias && !tagged;
-    so.epicardialEdgeScale = bo.epicardialEdgeScale || tagged;
-    bounds[i][f] = shortAxisBoundary(detagged[sa[i]][f], c, study.slices[sa[i]].image.geometry.pixelMm(), so, previous);
+    bounds[i][f] = shortAxisBoundary(detagged[sa[i]][f], c, study.slices[sa[i]].image.geometry.pixelMm(),
+                                     forSlice(bo, !out.slices[sa[i]].families.empty()), previous);
     if (drawn != given[i].end()) {
       bounds[i][f].endo = drawn->second.endo;
       bounds[i][f].epi = drawn->second.epi;
@@ -676,7 +681,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
           origin = from + 0.4 * (*apex - from);
       }
       LongAxisBoundaryOptions lo = o.longAxis;
-      lo.rays.epicardialEdgeScale = lo.rays.epicardialEdgeScale || !out.slices[s].families.empty();
+      lo.rays = forSlice(lo.rays, !out.slices[s].families.empty()); // open: no half-level bias model
       lo.expectedWallMm = saWalls.empty() ? typicalWall : median(saWalls); // this frame's SA wall
       lo.thinWallRatio = o.thinWallRatio;
       const ShortAxisBoundary b = longAxisBoundary(detagged[s][f], origin, dir.normalized(), g.pixelMm(), lo,
