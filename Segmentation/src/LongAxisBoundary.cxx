@@ -106,18 +106,24 @@ ShortAxisBoundary longAxisBoundary(const FloatImage& detagged, const Eigen::Vect
   std::nth_element(mid.begin(), mid.begin() + mid.size() / 2, mid.end());
   const double cut = o.minWallRatio * mid[mid.size() / 2];
   // Walk from the apical window's edges to each end; the wall ends at the first two rays in a
-  // row below the cut. The apex itself is never a base: at end-systole its wall can be thin and
-  // darkened by the lung beyond it.
+  // row below the cut, on the darkest ray of that dip (at most two rays on): the rays before
+  // it still cross wall, obliquely, with the dark beyond the base's corner; those past it, the
+  // atrium. The apex itself is never a base: at end-systole its wall can be thin and darkened
+  // by the lung beyond it.
   const int window = std::clamp(static_cast<int>(o.apexWindowDeg / (2 * o.halfSpanDeg) * (K - 1)), 0, K / 2 - 1);
   int lo = 0, hi = K - 1;
   for (int k = K / 2 - window; k > 0; --k)
     if (ratio[k] < cut && ratio[k - 1] < cut) {
-      lo = k + 1;
+      lo = k - 1;
+      while (lo > std::max(0, k - 3) && ratio[lo - 1] < ratio[lo])
+        --lo;
       break;
     }
   for (int k = K / 2 + window; k + 1 < K; ++k)
     if (ratio[k] < cut && ratio[k + 1] < cut) {
-      hi = k - 1;
+      hi = k + 1;
+      while (hi < std::min(K - 1, k + 3) && ratio[hi + 1] < ratio[hi])
+        ++hi;
       break;
     }
   // A faint epicardium (cine: the wall against mediastinum or liver) loses to the tail of the

@@ -16,16 +16,16 @@ namespace {
 
 // A long-axis view: blood within 20 px of the half-line from (60, 70) towards -v (the base)
 // and of that point on the apical side, wall to 28 px, dark beyond. Above v = `baseV` the
-// "wall" is mediastinum (darker than myocardium); within 40 degrees of the apex (+v, seen
-// from (60, 70)) the wall has `apexWall`'s intensity.
-FloatImage longAxisView(double baseV, float apexWall)
+// "wall" has `beyondBase`'s intensity (by default mediastinum, darker than myocardium); within
+// 40 degrees of the apex (+v, seen from (60, 70)) it has `apexWall`'s.
+FloatImage longAxisView(double baseV, float apexWall, float beyondBase = 120.f)
 {
   FloatImage img(120, 140);
   for (int v = 0; v < 140; ++v)
     for (int u = 0; u < 120; ++u) {
       const double d = v <= 70 ? std::abs(u - 60.0) : std::hypot(u - 60.0, v - 70.0);
       const double fromApex = std::atan2(std::abs(u - 60.0), v - 70.0) * 180 / M_PI;
-      float wall = v < baseV ? 120.f : (v > 70 && fromApex < 40 ? apexWall : 300.f);
+      float wall = v < baseV ? beyondBase : (v > 70 && fromApex < 40 ? apexWall : 300.f);
       img.at(u, v) = d < 20 ? 700.f : (d < 28 ? wall : 60.f);
     }
   return img;
@@ -67,6 +67,19 @@ TEST(LongAxisBoundary, ADarkApexIsNotTakenForTheBase)
   EXPECT_NEAR(apexMost, 90.0, 2.0); // the endocardium's apex, 20 px beyond (60, 70)
   for (const auto& p : {b.endo.points.front(), b.endo.points.back()})
     EXPECT_NEAR(p.y(), 30.0, 4.5) << "a base end at (" << p.x() << ", " << p.y() << ")"; // measured 4.1 short
+}
+
+TEST(LongAxisBoundary, TheCurvesEndAtTheBasesCornerWhereTheWallGivesWayToTheDark)
+{
+  // The phantom's base: above v = 30 the blood goes on (the atrium) and the wall gives way
+  // to the dark outside. The rays nearest the base cross the wall obliquely, so the dark
+  // beyond its corner darkens their wall level: the cut at the first two rays below it ended
+  // the curves there, 4.1 px short (a sweep study's view 4-5 mm short in systole, and a basal
+  // SA frame showing the LV left out as above the base). On the darkest ray: 1.0 px beyond.
+  const ShortAxisBoundary b = longAxisBoundary(longAxisView(30, 300.f, 60.f), {60, 50}, {0, 1}, 1.0, options());
+  ASSERT_GE(b.endo.points.size(), 8u);
+  for (const auto& p : {b.endo.points.front(), b.endo.points.back()})
+    EXPECT_NEAR(p.y(), 30.0, 2.0) << "a base end at (" << p.x() << ", " << p.y() << ")";
 }
 
 TEST(LongAxisBoundary, APointedApexSeenFromMidCavityIsFollowedToItsTip)
