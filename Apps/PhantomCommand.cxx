@@ -19,7 +19,8 @@ void addPhantomCommand(CLI::App& app, const GlobalOptions& global)
     phantom::PhantomOptions o;
     bool noTags = false;
     std::vector<int> matrix{144};
-    std::string contrast = "tagged", realism = "none", slabProfile = "refined";
+    std::string contrast = "tagged", realism = "none";
+    std::string slabProfile = phantom::slabProfileName(phantom::PhantomOptions{}.refinedSlab);
     double baseDescent = 10;
   };
   auto args = std::make_shared<Args>();
@@ -45,7 +46,7 @@ void addPhantomCommand(CLI::App& app, const GlobalOptions& global)
   cmd->add_option("--slab-profile", args->slabProfile,
                   "Slice profile: refined (12 heights through the slab where a boundary crosses it), or quarters "
                   "(4 heights everywhere, as ExampleData was written)")
-      ->check(CLI::IsMember({"refined", "quarters"}))
+      ->check(CLI::IsMember({phantom::slabProfileName(true), phantom::slabProfileName(false)}))
       ->capture_default_str();
   // Realism (docs/phantom.md, "Realism options"); --realism high turns on all but --contrast.
   cmd->add_option("--realism", args->realism, "Preset: none, or high (every realism option at its preset value "
