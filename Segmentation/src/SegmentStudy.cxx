@@ -1,6 +1,7 @@
 #include "tagmesh/segmentation/SegmentStudy.h"
 
 #include "tagmesh/segmentation/ApicalCap.h"
+#include "tagmesh/segmentation/CarriedContour.h"
 #include "tagmesh/segmentation/ConcaveEnvelope.h"
 #include "tagmesh/segmentation/Error.h"
 #include "tagmesh/segmentation/FloatImage.h"
@@ -316,6 +317,23 @@ void leaveOutAboveAnnulus(const Study& study, const std::vector<std::size_t>& sa
         ++out.slices[sa[i]].leftOut[kAboveBase];
       }
   }
+}
+
+// The end-diastolic endocardium replaced by the next frame's, carried back by the affine map
+// of the grid markers seen in both (none with fewer than six).
+void carryEndocardiumBack(const std::vector<TrackedMarker>& tracked, const std::map<long, Eigen::Vector2d>& atEd,
+                          const Contour2D& next, Contour2D& endDiastolic)
+{
+  if (next.empty() || endDiastolic.empty())
+    return;
+  std::vector<Eigen::Vector2d> from, to;
+  for (const TrackedMarker& m : tracked)
+    if (const auto at = atEd.find(m.id); at != atEd.end() && m.kind == "grid" && m.alive && m.visible) {
+      from.push_back(at->second);
+      to.push_back(m.p);
+    }
+  if (const auto map = pairedAffineMap(from, to))
+    endDiastolic = mappedBack(next, *map);
 }
 
 // With fewer than three SA slices to compare, a wall darker than this fraction of the trend
@@ -697,23 +715,16 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
   leaveOutAboveAnnulus(study, sa, ed, stackOrder, given, annulus, confirmed, keep, out);
   if (darkening.empty()) // fewer than three slices to compare
     leaveOutDarkenedWalls(bounds, sa, ed, given, o.minWallChangeRatio, keep, out);
-  // The SA contours of the frames kept, ahead of the long-axis ones.
-  std::vector<ContourPoint> saContours;
-  for (int f = 0; f < frames; ++f)
-    for (std::size_t i = 0; i < sa.size(); ++i)
-      if (keep[i][f]) {
-        appendContour(saContours, study.slices[sa[i]], f, "endo", bounds[i][f].endo);
-        appendContour(saContours, study.slices[sa[i]], f, "epi", bounds[i][f].epi);
-        ++out.slices[sa[i]].framesWithContours;
-      }
-  out.contours.insert(out.contours.begin(), saContours.begin(), saContours.end());
   std::vector<SliceContoursOverCycle> overCycle;
   for (std::size_t i = 0; i < sa.size(); ++i)
     overCycle.push_back({study.slices[sa[i]].image.geometry, bounds[i], keep[i]});
   const std::vector<SliceConfidence> confidence = shortAxisConfidence(overCycle, ed);
   for (std::size_t i = 0; i < sa.size(); ++i)
     out.slices[sa[i]].confidence = confidence[i];
-  if (out.contours.empty())
+  const bool anyShortAxis = std::any_of(keep.begin(), keep.end(), [](const std::vector<bool>& k) {
+    return std::find(k.begin(), k.end(), true) != k.end();
+  });
+  if (out.contours.empty() && !anyShortAxis)
     throw Error(study.source.string() + ": no slice shows the LV" + leftOutSummary(out.slices));
   // Markers: found at end-diastole (tags straight as applied), then tracked.
   for (std::size_t i = 0; i < analysed.size() && o.markers; ++i) {
@@ -727,6 +738,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       minSpacing = std::min(minSpacing, f.spacing);
     const double maxMove = 0.5 * minSpacing;
     std::vector<TrackedMarker> tracked;
+    std::map<long, Eigen::Vector2d> atEndDiastole; // the grid markers' positions there, by id
     bool first = true, resumed = false, onLattice = false;
     for (int f : frameOrder(study.endDiastolicFrame, frames)) {
       if (!keep[i][f] || paused[i][f]) { // no myocardium, or unsure of it: its markers wait where they were
@@ -769,6 +781,9 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
               tracked.push_back(m);
             }
         out.slices[s].markersAtEndDiastole = static_cast<int>(tracked.size());
+        for (const TrackedMarker& m : tracked)
+          if (m.kind == "grid" && m.alive && m.visible)
+            atEndDiastole[m.id] = m.p;
       } else {
         if (fam.size() >= 2) {
           trackGridMarkers(tracked, responses[0], responses[1], endo, epi,
@@ -783,6 +798,9 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
             trackContourMarkers(tracked, contourTagCrossings(responses[family], kind[1] == 'n' ? endo : epi), kind,
                                 family, maxMove);
       }
+      if (o.carryEndDiastolicEndocardium && i < sa.size() && f == (ed + 1) % frames && keep[i][ed] &&
+          !given[i].count(ed))
+        carryEndocardiumBack(tracked, atEndDiastole, bounds[i][f].endo, bounds[i][ed].endo);
       // Placement with a narrower window: less averaging over the strain around the crossing.
       std::vector<Eigen::Vector2d> placed;
       for (const auto& m : tracked)
@@ -816,6 +834,17 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
       step(sl.name + " markers");
     }
   }
+  // The SA contours of the frames kept, ahead of the long-axis ones (after the markers: the
+  // end-diastolic endocardium may be carried back from the next frame by them).
+  std::vector<ContourPoint> saContours;
+  for (int f = 0; f < frames; ++f)
+    for (std::size_t i = 0; i < sa.size(); ++i)
+      if (keep[i][f]) {
+        appendContour(saContours, study.slices[sa[i]], f, "endo", bounds[i][f].endo);
+        appendContour(saContours, study.slices[sa[i]], f, "epi", bounds[i][f].epi);
+        ++out.slices[sa[i]].framesWithContours;
+      }
+  out.contours.insert(out.contours.begin(), saContours.begin(), saContours.end());
   std::stable_sort(out.markers.begin(), out.markers.end(), [](const MarkerPoint& a, const MarkerPoint& b) {
     return a.frame != b.frame ? a.frame < b.frame : a.id < b.id;
   });

@@ -54,6 +54,10 @@ struct SegmentationOptions {
                                            ///< replaced by its mean inside, for the tracking and the
                                            ///< localisation banks (tags standing still beyond the
                                            ///< epicardium, fading ones in the blood: WallConfinement.h)
+  bool carryEndDiastolicEndocardium = true; ///< a tagged SA slice's end-diastolic endocardium is the
+                                           ///< next frame's, carried back by the affine map of the grid
+                                           ///< markers between them (CarriedContour.h): at end-diastole
+                                           ///< the blood is tagged like the wall
   double resumeMove = 0.25;                ///< the first frame after frames left out, a grid marker is
                                            ///< lost beyond this fraction of the tag spacing from where it
                                            ///< waited
