@@ -19,9 +19,9 @@ const Eigen::Matrix2d kLinear = Eigen::Rotation2Dd(6 * M_PI / 180).toRotationMat
                                 Eigen::Vector2d(0.94, 0.97).asDiagonal();
 const Eigen::Vector2d kCentre(60, 50), kShift(1.5, -0.8);
 
-Eigen::Vector2d moved(const Eigen::Vector2d& p) { return kCentre + kLinear * (p - kCentre) + kShift; }
+Eigen::Vector2d wallMotion(const Eigen::Vector2d& p) { return kCentre + kLinear * (p - kCentre) + kShift; }
 
-Contour2D circle(double radius)
+Contour2D ringOfRadius(double radius)
 {
   Contour2D c;
   for (int k = 0; k < 72; ++k)
@@ -40,17 +40,17 @@ TEST(CarriedContour, TheNextFramesEndocardiumReturnsToItsPlaceThroughTheMarkersM
     const double r = 14 + 6 * (k % 3) / 2.0, t = k * 2 * M_PI / 24;
     const Eigen::Vector2d p = kCentre + r * Eigen::Vector2d(std::cos(t), std::sin(t));
     from.push_back(p);
-    to.push_back(moved(p) + Eigen::Vector2d(noise(rng), noise(rng)));
+    to.push_back(wallMotion(p) + Eigen::Vector2d(noise(rng), noise(rng)));
   }
   const auto map = pairedAffineMap(from, to);
   ASSERT_TRUE(map.has_value());
-  Contour2D next = circle(12);
+  Contour2D next = ringOfRadius(12);
   for (auto& p : next.points)
-    p = moved(p);
+    p = wallMotion(p);
   const Contour2D back = mappedBack(next, *map);
   double worst = 0;
   for (std::size_t k = 0; k < back.points.size(); ++k)
-    worst = std::max(worst, (back.points[k] - circle(12).points[k]).norm());
+    worst = std::max(worst, (back.points[k] - ringOfRadius(12).points[k]).norm());
   EXPECT_LT(worst, 0.15); // 24 markers of 0.2 px noise; the wall moved up to 2.4 px
 }
 
@@ -59,13 +59,13 @@ TEST(CarriedContour, TooFewCollinearOrFoldingMarkersGiveNoMap)
   std::vector<Eigen::Vector2d> from, to;
   for (int k = 0; k < 5; ++k) {
     from.emplace_back(10 + 3 * k, 20 + 2 * (k % 2));
-    to.push_back(moved(from.back()));
+    to.push_back(wallMotion(from.back()));
   }
   EXPECT_FALSE(pairedAffineMap(from, to).has_value()); // five pairs, six needed
   std::vector<Eigen::Vector2d> line, lineTo;
   for (int k = 0; k < 10; ++k) {
     line.emplace_back(10 + k, 20 + 2 * k);
-    lineTo.push_back(moved(line.back()));
+    lineTo.push_back(wallMotion(line.back()));
   }
   EXPECT_FALSE(pairedAffineMap(line, lineTo).has_value()); // all on one line
   std::vector<Eigen::Vector2d> ring, mirrored;
