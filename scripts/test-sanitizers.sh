@@ -4,7 +4,7 @@
 #  1. the unit and integration suite under an X server, every sanitizer finding fatal, leak
 #     checking on. Mesa's GL driver is preloaded so that it stays resident: VTK's off-screen
 #     rendering loads and unloads it, and LeakSanitizer cannot attribute (or suppress) what an
-#     unloaded library still held. Twenty-one long tests are left out of this pass: each repeats, at a
+#     unloaded library still held. Twenty-two long tests are left out of this pass: each repeats, at a
 #     size ASan makes take minutes, code paths other tests run, or (the install check) builds
 #     a downstream project that sanitizers add nothing to (docs/reliability.md). The tests of
 #     the tet mesh of ExampleData's model run in one process beside the pass.
@@ -36,7 +36,7 @@ long+='|SegmentationAccuracy\.PhantomStudyMeetsTheAcceptanceBounds|Install\.Down
 long+='|ContourDefects\.TheFitCorrectsTheShiftsAndBeatsTheBaselines|ContourDefects\.LongAxisPiecesArePairedPieceByPiece'
 long+='|FitCommand\.AShortAxisStackAloneIsShiftedOntoItsCentreLine|FitCommand\.TheOriginalMethodsModelIsFittedWithItsRotationsReestimated'
 long+='|SegmentCommand\.WritesTablesPointSetAndPictures|FitCommand\.TrueContoursFitTheTrueSurface'
-long+='|ApicalCap\.TheStacksLastSliceGetsItsDiskOfMyocardiumAndItsMarkers|SegmentCommand\.BasalFramesWhoseWallHasNotDarkenedAreKept|FitCommand\.CrossValidationLeavesEachShortAxisSliceOut)$'
+long+='|ApicalCap\.TheStacksLastSliceGetsItsDiskOfMyocardiumAndItsMarkers|SegmentCommand\.BasalFramesWhoseWallHasNotDarkenedAreKept|FitCommand\.CrossValidationLeavesEachShortAxisSliceOut|ApicalCap\.FramesThatShowTheCavitysTipCountTowardsTheCap)$'
 # The tests of the tet mesh of ExampleData's model run in one process, beside ctest: each
 # process meshes the model anew, 35-40 s under ASan, so one process saves five meshings.
 tets='TetMeshing.*:TetLaplacian.*:VolumeLaplacianDeformation.AffineBoundaryGivesTheAffineInterior:FemExport.*'

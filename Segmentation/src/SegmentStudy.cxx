@@ -196,8 +196,10 @@ ShortAxisBoundaryOptions forSlice(ShortAxisBoundaryOptions o, bool tagged)
 
 // SA slices left out as beyond the apex (or above the base) next to the apical end of the run
 // of slices that show the LV at a frame (its cavity the smaller end's): apical caps where they
-// show one at most frames of the cycle (the apex barely moves; a slice past it showed a "cap"
-// at 3 of 12 frames). Frames the stack's narrowing put past the apex (a neighbour's epicardium
+// show one at most frames of the cycle, counting those it shows the cavity's tip in (the apex
+// barely moves; a slice past it showed a "cap" at 3 of 12 frames; an untagged apical slice
+// showed the tip at 10 of 18 and a cap at the other 8, and kept none). Frames the stack's
+// narrowing put past the apex (a neighbour's epicardium
 // found short) are searched again with the nearest cap's radius and centre. Those frames'
 // boundaries become the caps, their reasons are cleared and their tags followed.
 void keepApicalCaps(const std::vector<std::size_t>& order, const std::vector<SliceGeometry>& geometry,
@@ -244,7 +246,9 @@ void keepApicalCaps(const std::vector<std::size_t>& order, const std::vector<Sli
     }
   }
   for (auto& [i, byFrame] : caps) {
-    if (byFrame.size() < co.minFrameFraction * frames)
+    // The frames it shows a cavity in count: the cavity's tip passes through the slice.
+    const auto showing = std::count_if(reasons.begin(), reasons.end(), [&](const auto& r) { return !r[i]; });
+    if (byFrame.size() + showing < co.minFrameFraction * frames)
       continue;
     for (const auto& [f, neighbour] : missed[i]) {
       const ShortAxisBoundary& near = byFrame.at(nearestFrame(byFrame, f, frames));

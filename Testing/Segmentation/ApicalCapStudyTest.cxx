@@ -90,3 +90,28 @@ TEST(ApicalCap, SlicesPastTheApexGetNoContours)
   EXPECT_FALSE(found.count("SA09"));
   EXPECT_TRUE(found.count("SA07"));
 }
+
+TEST(ApicalCap, FramesThatShowTheCavitysTipCountTowardsTheCap)
+{
+  // An untagged study whose last slice shows the cavity's tip at frames 2-11 of 18 and a cap at
+  // the others: at 8 of 18 the cap fell short of three quarters of the frames, and those 8 were
+  // left out (beyond the apex). The frames with the tip count now: every frame has contours.
+  phantom::PhantomOptions p;
+  p.seed = 4565;
+  p.snr = 11.247;
+  p.saSlices = 9;
+  p.laSlices = 1;
+  p.frames = 18;
+  p.pixelSize = 1.343;
+  p.matrix = 224;
+  p.tags = false;
+  const Segmented s = segmentPhantom(p, "apical-cap-tip");
+  int scored = 0;
+  for (const ContourAgreement& a : compareContours(s.result.contours, readContours(s.dir / "truth/contours.csv")))
+    if (a.slice == "SA09" && a.inReference) {
+      ++scored;
+      ASSERT_TRUE(a.inResult) << "frame " << a.frame;
+      EXPECT_GE(a.dice, 0.85) << "frame " << a.frame; // 0.872-0.976 (the caps 0.956-0.976)
+    }
+  EXPECT_EQ(scored, 18);
+}

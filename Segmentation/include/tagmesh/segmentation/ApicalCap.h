@@ -26,7 +26,8 @@ struct ApicalCapOptions {
   double edgeStep = 0.2;
   double minEdgeFraction = 0.5;
   double radiusWeight = 20;     ///< the epicardium's pull towards the expected radius (thicknessWeight)
-  double minFrameFraction = 0.75; ///< SegmentStudy: a slice is a cap at this fraction of its frames, or none
+  double minFrameFraction = 0.75; ///< SegmentStudy: a slice is a cap at this fraction of its frames (with
+                                  ///< those it shows a cavity in), or none
 };
 
 /// The next slice towards the base at the same frame.
