@@ -247,7 +247,8 @@ void keepApicalCaps(const std::vector<std::size_t>& order, const std::vector<Sli
   }
   for (auto& [i, byFrame] : caps) {
     // The frames it shows a cavity in count: the cavity's tip passes through the slice.
-    const auto showing = std::count_if(reasons.begin(), reasons.end(), [&](const auto& r) { return !r[i]; });
+    const std::size_t slice = i; // a structured binding cannot be captured (C++17)
+    const auto showing = std::count_if(reasons.begin(), reasons.end(), [&](const auto& r) { return !r[slice]; });
     if (byFrame.size() + showing < co.minFrameFraction * frames)
       continue;
     for (const auto& [f, neighbour] : missed[i]) {
