@@ -199,9 +199,9 @@ ShortAxisBoundaryOptions forSlice(ShortAxisBoundaryOptions o, bool tagged)
 // show one at most frames of the cycle, counting those it shows the cavity's tip in (the apex
 // barely moves; a slice past it showed a "cap" at 3 of 12 frames; an untagged apical slice
 // showed the tip at 10 of 18 and a cap at the other 8, and kept none). Frames the stack's
-// narrowing put past the apex (a neighbour's epicardium
-// found short) are searched again with the nearest cap's radius and centre. Those frames'
-// boundaries become the caps, their reasons are cleared and their tags followed.
+// narrowing put past the apex (a neighbour's epicardium found short) are searched again with
+// the nearest cap's radius and centre. Those frames' boundaries become the caps, their
+// reasons are cleared and their tags followed.
 void keepApicalCaps(const std::vector<std::size_t>& order, const std::vector<SliceGeometry>& geometry,
                     const std::vector<std::size_t>& sa, const std::vector<std::vector<FloatImage>>& detagged,
                     const std::vector<bool>& tagged, const ShortAxisBoundaryOptions& bo, const ApicalCapOptions& co,
