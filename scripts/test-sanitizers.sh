@@ -37,7 +37,8 @@ long+='|ContourDefects\.TheFitCorrectsTheShiftsAndBeatsTheBaselines|ContourDefec
 long+='|FitCommand\.AShortAxisStackAloneIsShiftedOntoItsCentreLine|FitCommand\.TheOriginalMethodsModelIsFittedWithItsRotationsReestimated'
 long+='|SegmentCommand\.WritesTablesPointSetAndPictures|FitCommand\.TrueContoursFitTheTrueSurface'
 long+='|ApicalCap\.TheStacksLastSliceGetsItsDiskOfMyocardiumAndItsMarkers|SegmentCommand\.BasalFramesWhoseWallHasNotDarkenedAreKept'
-long+='|FitCommand\.CrossValidationLeavesEachShortAxisSliceOut|ApicalCap\.FramesThatShowTheCavitysTipCountTowardsTheCap)$'
+long+='|FitCommand\.CrossValidationLeavesEachShortAxisSliceOut|ApicalCap\.FramesThatShowTheCavitysTipCountTowardsTheCap'
+long+='|AboveTheBase\.TheFramesHalfPastTheBaseBesideTheRunLeftOutAreLeftOutToo)$'
 # The tests of the tet mesh of ExampleData's model run in one process, beside ctest: each
 # process meshes the model anew, 35-40 s under ASan, so one process saves five meshings.
 tets='TetMeshing.*:TetLaplacian.*:VolumeLaplacianDeformation.AffineBoundaryGivesTheAffineInterior:FemExport.*'

@@ -5,6 +5,7 @@
 #include "tagmesh/segmentation/ConcaveEnvelope.h"
 #include "tagmesh/segmentation/Error.h"
 #include "tagmesh/segmentation/FloatImage.h"
+#include "tagmesh/segmentation/HalfPastTheBase.h"
 #include "tagmesh/segmentation/LVAxis.h"
 #include "tagmesh/segmentation/LVCentre.h"
 #include "tagmesh/segmentation/LongAxisBoundary.h"
@@ -151,6 +152,30 @@ void keepBetweenLVSlices(std::vector<const char*>& reasons, const std::vector<st
   for (std::size_t k = showing.front() + 1; k < showing.back(); ++k)
     if (reasons[order[k]] == kAboveBase || reasons[order[k]] == kBeyondApex)
       reasons[order[k]] = nullptr;
+}
+
+// A run of frames a slice is left out above the base takes in the frames next to it whose
+// wall is more than half way down to the run's darkest (HalfPastTheBase.h): the wall change
+// rule's fixed 0.8 kept the frame beside the run on about a quarter of the runs' ends, the
+// slab more than half past the base there (four sweeps: 49 such frames out, 9 lost).
+void takeInFramesHalfPastTheBase(const std::vector<std::vector<double>>& darkening,
+                                 const std::vector<std::map<int, ShortAxisBoundary>>& given, double darkest,
+                                 const std::vector<std::size_t>& stackOrder,
+                                 std::vector<std::vector<const char*>>& reasonsAt, std::vector<std::vector<bool>>& dimAt)
+{
+  const int frames = static_cast<int>(reasonsAt.size());
+  for (std::size_t i = 0; i < darkening.size(); ++i) {
+    std::vector<bool> leftOut(frames), open(frames);
+    for (int f = 0; f < frames; ++f) {
+      leftOut[f] = reasonsAt[f][i] == kAboveBase;
+      open[f] = !reasonsAt[f][i] && !given[i].count(f);
+    }
+    for (int f : halfPastTheBase(darkening[i], leftOut, open, darkest)) {
+      reasonsAt[f][i] = kAboveBase;
+      dimAt[f][i] = true;
+      keepBetweenLVSlices(reasonsAt[f], stackOrder);
+    }
+  }
 }
 
 // What an apical cap on SA slice i at frame f is judged against (ApicalCap.h): its
@@ -594,6 +619,8 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     }
     keepBetweenLVSlices(reasons, stackOrder);
   }
+  if (!darkening.empty())
+    takeInFramesHalfPastTheBase(darkening, given, o.halfPastBaseDarkest, stackOrder, reasonsAt, dimAt);
   if (o.apicalCaps) {
     std::vector<bool> tagged(sa.size());
     for (std::size_t i = 0; i < sa.size(); ++i)

@@ -71,6 +71,10 @@ struct SegmentationOptions {
                                            ///< and the long-axis views' annulus leave a frame out only
                                            ///< when its wall change (as above) is under this too (a
                                            ///< slab a quarter past the base: 0.91 in the phantom)
+  double halfPastBaseDarkest = 0.7;        ///< with three slices or more, a run of frames left out
+                                           ///< above the base whose darkest wall change is under this
+                                           ///< takes in the frames next to it under half way from that
+                                           ///< to 1 (HalfPastTheBase.h); 0 turns it off
   double maxLongAxisOffsetMm = 15;         ///< a long-axis plane farther than this from the LV axis
                                            ///< (an RV view) is left out
   double minBloodRatio = 0.7;              ///< a slice whose "pool" is darker than this fraction of the
