@@ -38,7 +38,8 @@ long+='|FitCommand\.AShortAxisStackAloneIsShiftedOntoItsCentreLine|FitCommand\.T
 long+='|SegmentCommand\.WritesTablesPointSetAndPictures|FitCommand\.TrueContoursFitTheTrueSurface'
 long+='|ApicalCap\.TheStacksLastSliceGetsItsDiskOfMyocardiumAndItsMarkers|SegmentCommand\.BasalFramesWhoseWallHasNotDarkenedAreKept'
 long+='|FitCommand\.CrossValidationLeavesEachShortAxisSliceOut|ApicalCap\.FramesThatShowTheCavitysTipCountTowardsTheCap'
-long+='|AboveTheBase\.TheFramesHalfPastTheBaseBesideTheRunLeftOutAreLeftOutToo)$'
+long+='|AboveTheBase\.TheFramesHalfPastTheBaseBesideTheRunLeftOutAreLeftOutToo'
+long+='|EndocardialMarkerMargin\.MarkersWithinItAreMoreOftenFalseAndLeavingThemOutRaisesPrecision)$'
 # The tests of the tet mesh of ExampleData's model run in one process, beside ctest: each
 # process meshes the model anew, 35-40 s under ASan, so one process saves five meshings.
 tets='TetMeshing.*:TetLaplacian.*:VolumeLaplacianDeformation.AffineBoundaryGivesTheAffineInterior:FemExport.*'

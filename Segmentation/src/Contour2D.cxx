@@ -1,6 +1,8 @@
 #include "tagmesh/segmentation/Contour2D.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace tagmesh {
 
@@ -28,6 +30,19 @@ double rayContourDistance(const Contour2D& c, const Eigen::Vector2d& o, const Ei
     const double s = (w.x() * d.y() - w.y() * d.x()) / den; // along the edge
     if (t >= 0 && s >= 0 && s <= 1 && (best < 0 || t < best))
       best = t;
+  }
+  return best;
+}
+
+double contourDistance(const Contour2D& c, const Eigen::Vector2d& p)
+{
+  double best = std::numeric_limits<double>::infinity();
+  const std::size_t n = c.points.size();
+  const std::size_t edges = c.closed ? n : (n ? n - 1 : 0);
+  for (std::size_t i = 0; i < edges && n >= 2; ++i) {
+    const Eigen::Vector2d a = c.points[i], e = c.points[(i + 1) % n] - a;
+    const double t = std::clamp(e.squaredNorm() > 0 ? (p - a).dot(e) / e.squaredNorm() : 0.0, 0.0, 1.0);
+    best = std::min(best, (a + t * e - p).norm());
   }
   return best;
 }

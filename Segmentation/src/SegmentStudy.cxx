@@ -787,6 +787,7 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
                                         ? wallModulation(frameImage(sl.image, f), detagged[s][f], endo, epi, minSpacing)
                                         : tagModulation(frameImage(sl.image, f), detagged[s][f]);
       const auto responses = gaborTagResponses(modulation, fam, o.gabor);
+      const bool atStart = first; // the markers' first frame (end-diastole), where they get their ids
       if (first) {
         first = false;
         const Eigen::Vector2d ref = endo.empty() ? bounds[i][f].centre : contourCentroid(endo);
@@ -849,8 +850,19 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
             placed[k] = p;
         }
       }
+      // After the first frame, within a third of a pixel of the endocardium a grid marker is
+      // more often false than true (four sweeps: 59 % of those written there): a crossing in
+      // the blood just past the wall, whose tags have faded, is placed in the wall (0.35 px
+      // inward on average at the edges), and the endocardium found lies 0.1 px into the
+      // cavity. Not at the first frame, where the blood is tagged like the wall and each
+      // marker is written with the position it is embedded by; nor at the epicardium, where
+      // the tags go on beyond the wall and the markers lost outnumber those kept wrongly.
+      auto nearEndocardium = [&](const TrackedMarker& m, const Eigen::Vector2d& at) {
+        return !atStart && m.kind == "grid" && o.endocardialMarkerMargin > 0 &&
+               contourDistance(endo, at) < o.endocardialMarkerMargin;
+      };
       for (std::size_t k = 0; k < tracked.size(); ++k)
-        if (const TrackedMarker& m = tracked[k]; m.alive && m.visible) {
+        if (const TrackedMarker& m = tracked[k]; m.alive && m.visible && !nearEndocardium(m, placed[k])) {
           MarkerPoint p;
           p.id = m.id;
           p.slice = sl.name;

@@ -17,6 +17,9 @@ Eigen::Vector2d contourCentroid(const Contour2D& c);
 /// Distance from `centre` along the unit direction `dir` to the first crossing with the
 /// contour's edges, or a negative value when the ray misses it.
 double rayContourDistance(const Contour2D& c, const Eigen::Vector2d& centre, const Eigen::Vector2d& dir);
+/// Distance from p to the nearest point of the contour's edges (the last point to the first
+/// too when closed); infinity for a contour of no edge.
+double contourDistance(const Contour2D& c, const Eigen::Vector2d& p);
 /// Area enclosed by a closed contour (pixels^2, positive).
 double contourArea(const Contour2D& c);
 

@@ -50,6 +50,10 @@ struct SegmentationOptions {
                                            ///< tag spacing of where its neighbours carry it
   double coherenceMove = 0.4;              ///< a marker farther than this fraction of the tag spacing
                                            ///< from where its neighbours carry it is lost (0 = off)
+  double endocardialMarkerMargin = 0.3;   ///< px: after end-diastole a grid marker nearer the
+                                           ///< endocardium than this is not written (more often false
+                                           ///< than true there: a crossing in the blood, its tags faded,
+                                           ///< placed in the wall); 0 = off
   bool confineToWall = true;               ///< after end-diastole the tag modulation outside the wall is
                                            ///< replaced by its mean inside, for the tracking and the
                                            ///< localisation banks (tags standing still beyond the
