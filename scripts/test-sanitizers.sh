@@ -39,7 +39,8 @@ long+='|SegmentCommand\.WritesTablesPointSetAndPictures|FitCommand\.TrueContours
 long+='|ApicalCap\.TheStacksLastSliceGetsItsDiskOfMyocardiumAndItsMarkers|SegmentCommand\.BasalFramesWhoseWallHasNotDarkenedAreKept'
 long+='|FitCommand\.CrossValidationLeavesEachShortAxisSliceOut|ApicalCap\.FramesThatShowTheCavitysTipCountTowardsTheCap'
 long+='|AboveTheBase\.TheFramesHalfPastTheBaseBesideTheRunLeftOutAreLeftOutToo'
-long+='|EndocardialMarkerMargin\.MarkersWithinItAreMoreOftenFalseAndLeavingThemOutRaisesPrecision)$'
+long+='|EndocardialMarkerMargin\.MarkersWithinItAreMoreOftenFalseAndLeavingThemOutRaisesPrecision'
+long+='|EndDiastolicMarkers\.AreBornInTheWallWrittenAndFindEveryCrossingWellInsideIt)$'
 # The tests of the tet mesh of ExampleData's model run in one process, beside ctest: each
 # process meshes the model anew, 35-40 s under ASan, so one process saves five meshings.
 tets='TetMeshing.*:TetLaplacian.*:VolumeLaplacianDeformation.AffineBoundaryGivesTheAffineInterior:FemExport.*'

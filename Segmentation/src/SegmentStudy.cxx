@@ -349,6 +349,12 @@ void leaveOutAboveAnnulus(const Study& study, const std::vector<std::size_t>& sa
   }
 }
 
+// A frame's tag modulation and its families' Gabor responses, where the markers are sought.
+struct Filtered {
+  FloatImage modulation;
+  std::vector<TagFamilyResponse> responses;
+};
+
 // The end-diastolic endocardium replaced by the next frame's, carried back by the affine map
 // of the grid markers seen in both (none with fewer than six).
 void carryEndocardiumBack(const std::vector<TrackedMarker>& tracked, const std::map<long, Eigen::Vector2d>& atEd,
@@ -769,113 +775,136 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     for (const auto& f : fam)
       minSpacing = std::min(minSpacing, f.spacing);
     const double maxMove = 0.5 * minSpacing;
-    std::vector<TrackedMarker> tracked;
-    std::map<long, Eigen::Vector2d> atEndDiastole; // the grid markers' positions there, by id
-    bool first = true, resumed = false, onLattice = false;
-    for (int f : frameOrder(study.endDiastolicFrame, frames)) {
-      if (!keep[i][f] || paused[i][f]) { // no myocardium, or unsure of it: its markers wait where they were
-        resumed = !first; // the heart moves on meanwhile
-        for (auto& m : tracked)
-          m.velocity.setZero();
-        first = false;
-        continue;
+    // The end-diastolic endocardium is carried back from the next frame (below) after the
+    // markers are born in it: a first pass carries it, the second finds the markers in the
+    // wall that is written. Born in the first wall, the crossings between the two were lost
+    // in every frame (8 of 110 on a sweep study: recall 0.874 over all frames, 0.942 now).
+    const bool carry = o.carryEndDiastolicEndocardium && i < sa.size() && keep[i][ed] && !given[i].count(ed);
+    std::map<int, Filtered> filtered;
+    for (int pass = carry ? 0 : 1; pass < 2; ++pass) {
+      const bool carrying = pass == 0;
+      std::vector<TrackedMarker> tracked;
+      std::map<long, Eigen::Vector2d> atEndDiastole; // the grid markers' positions there, by id
+      bool first = true, resumed = false, onLattice = false;
+      for (int f : frameOrder(study.endDiastolicFrame, frames)) {
+        if (!keep[i][f] || paused[i][f]) { // no myocardium, or unsure of it: its markers wait where they were
+          resumed = !first; // the heart moves on meanwhile
+          for (auto& m : tracked)
+            m.velocity.setZero();
+          first = false;
+          continue;
+        }
+        const Contour2D& endo = bounds[i][f].endo;
+        const Contour2D& epi = bounds[i][f].epi;
+        // At end-diastole the tags outside still line up with the wall's: the image is taken whole.
+        auto filter = [&] {
+          const FloatImage image = frameImage(sl.image, f);
+          Filtered out{!first && o.confineToWall ? wallModulation(image, detagged[s][f], endo, epi, minSpacing)
+                                                 : tagModulation(image, detagged[s][f]),
+                       {}};
+          out.responses = gaborTagResponses(out.modulation, fam, o.gabor);
+          return out;
+        };
+        const auto early = filtered.find(f); // the first pass's frames are filtered once
+        const Filtered here = early != filtered.end() ? std::move(early->second) : filter();
+        if (carrying)
+          filtered.emplace(f, here);
+        const FloatImage& modulation = here.modulation;
+        const std::vector<TagFamilyResponse>& responses = here.responses;
+        const bool atStart = first; // the markers' first frame (end-diastole), where they get their ids
+        if (first) {
+          first = false;
+          const Eigen::Vector2d ref = endo.empty() ? bounds[i][f].centre : contourCentroid(endo);
+          if (fam.size() >= 2) {
+            std::vector<Eigen::Vector2d> crossings = detectTagCrossings(responses[0], responses[1], endo, epi);
+            const std::optional<TagLattice> lattice =
+                o.latticeMaxRms > 0 ? fitTagLattice(crossings, fam[0], fam[1], o.latticeMaxRms) : std::nullopt;
+            if (lattice)
+              crossings = latticeCrossings(*lattice, responses[0], responses[1], endo, epi);
+            onLattice = lattice.has_value();
+            tracked = numberedGridMarkers(crossings, fam[0], fam[1], ref, s);
+          }
+          for (int family = 0; family < static_cast<int>(std::min<std::size_t>(2, fam.size())); ++family)
+            for (const char* kind : {"endo", "epi"})
+              for (const ContourTagPoint& c : contourTagCrossings(responses[family], kind[1] == 'n' ? endo : epi)) {
+                TrackedMarker m;
+                m.kind = kind;
+                m.family = family;
+                const int line = tagLineIndex(fam[family], ref, c.p);
+                m.i = family == 0 ? line : kNoLine;
+                m.j = family == 1 ? line : kNoLine;
+                m.id = (s + 1) * 100000L + (kind[1] == 'n' ? 10000L : 20000L) + 1000L * family + (line + 500);
+                m.p = c.p;
+                tracked.push_back(m);
+              }
+          out.slices[s].markersAtEndDiastole = static_cast<int>(tracked.size());
+          for (const TrackedMarker& m : tracked)
+            if (m.kind == "grid" && m.alive && m.visible)
+              atEndDiastole[m.id] = m.p;
+        } else {
+          if (fam.size() >= 2) {
+            trackGridMarkers(tracked, responses[0], responses[1], endo, epi,
+                             resumed ? o.resumeMove * minSpacing : maxMove);
+            resumed = false;
+            if (o.coherenceMove > 0)
+              dropIncoherentMarkers(tracked, minSpacing, o.coherenceMove * minSpacing);
+            recoverGridMarkers(tracked, responses[0], responses[1], endo, epi, minSpacing, o.recoveryMove * minSpacing);
+          }
+          for (int family = 0; family < static_cast<int>(std::min<std::size_t>(2, fam.size())); ++family)
+            for (const char* kind : {"endo", "epi"})
+              trackContourMarkers(tracked, contourTagCrossings(responses[family], kind[1] == 'n' ? endo : epi), kind,
+                                  family, maxMove);
+        }
+        if (carrying && f == ed)
+          continue;
+        if (carrying) { // the frame after end-diastole
+          if (f == (ed + 1) % frames)
+            carryEndocardiumBack(tracked, atEndDiastole, bounds[i][f].endo, bounds[i][ed].endo);
+          break;
+        }
+        // Placement with a narrower window: less averaging over the strain around the crossing.
+        std::vector<Eigen::Vector2d> placed;
+        for (const auto& m : tracked)
+          placed.push_back(m.p);
+        if (o.localisationSigmaFactor > 0 && fam.size() >= 2 && !std::exchange(onLattice, false)) {
+          GaborBankOptions narrow = o.gabor;
+          narrow.sigmaFactor = o.localisationSigmaFactor;
+          narrow.spacingSteps = narrow.angleSteps = 3;
+          const auto fine = gaborTagResponses(modulation, fam, narrow);
+          for (std::size_t k = 0; k < tracked.size(); ++k) {
+            Eigen::Vector2d p = tracked[k].p;
+            if (tracked[k].alive && tracked[k].kind == "grid" && refineTagCrossing(fine[0], fine[1], p) &&
+                (p - tracked[k].p).norm() < 1.0)
+              placed[k] = p;
+          }
+        }
+        // After the first frame, within a third of a pixel of the endocardium a grid marker is
+        // more often false than true (four sweeps: 59 % of those written there): a crossing in
+        // the blood just past the wall, whose tags have faded, is placed in the wall (0.35 px
+        // inward on average at the edges), and the endocardium found lies 0.1 px into the
+        // cavity. Not at the first frame, where the blood is tagged like the wall and each
+        // marker is written with the position it is embedded by; nor at the epicardium, where
+        // the tags go on beyond the wall and the markers lost outnumber those kept wrongly.
+        auto nearEndocardium = [&](const TrackedMarker& m, const Eigen::Vector2d& at) {
+          return !atStart && m.kind == "grid" && o.endocardialMarkerMargin > 0 &&
+                 contourDistance(endo, at) < o.endocardialMarkerMargin;
+        };
+        for (std::size_t k = 0; k < tracked.size(); ++k)
+          if (const TrackedMarker& m = tracked[k]; m.alive && m.visible && !nearEndocardium(m, placed[k])) {
+            MarkerPoint p;
+            p.id = m.id;
+            p.slice = sl.name;
+            p.frame = f;
+            p.i = m.i;
+            p.j = m.j;
+            p.kind = m.kind;
+            p.u = placed[k].x();
+            p.v = placed[k].y();
+            p.x = sl.image.geometry.toPatient(p.u, p.v);
+            out.markers.push_back(p);
+          }
+        step(sl.name + " markers");
       }
-      const Contour2D& endo = bounds[i][f].endo;
-      const Contour2D& epi = bounds[i][f].epi;
-      // At end-diastole the tags outside still line up with the wall's: the image is taken whole.
-      const FloatImage modulation = !first && o.confineToWall
-                                        ? wallModulation(frameImage(sl.image, f), detagged[s][f], endo, epi, minSpacing)
-                                        : tagModulation(frameImage(sl.image, f), detagged[s][f]);
-      const auto responses = gaborTagResponses(modulation, fam, o.gabor);
-      const bool atStart = first; // the markers' first frame (end-diastole), where they get their ids
-      if (first) {
-        first = false;
-        const Eigen::Vector2d ref = endo.empty() ? bounds[i][f].centre : contourCentroid(endo);
-        if (fam.size() >= 2) {
-          std::vector<Eigen::Vector2d> crossings = detectTagCrossings(responses[0], responses[1], endo, epi);
-          const std::optional<TagLattice> lattice =
-              o.latticeMaxRms > 0 ? fitTagLattice(crossings, fam[0], fam[1], o.latticeMaxRms) : std::nullopt;
-          if (lattice)
-            crossings = latticeCrossings(*lattice, responses[0], responses[1], endo, epi);
-          onLattice = lattice.has_value();
-          tracked = numberedGridMarkers(crossings, fam[0], fam[1], ref, s);
-        }
-        for (int family = 0; family < static_cast<int>(std::min<std::size_t>(2, fam.size())); ++family)
-          for (const char* kind : {"endo", "epi"})
-            for (const ContourTagPoint& c : contourTagCrossings(responses[family], kind[1] == 'n' ? endo : epi)) {
-              TrackedMarker m;
-              m.kind = kind;
-              m.family = family;
-              const int line = tagLineIndex(fam[family], ref, c.p);
-              m.i = family == 0 ? line : kNoLine;
-              m.j = family == 1 ? line : kNoLine;
-              m.id = (s + 1) * 100000L + (kind[1] == 'n' ? 10000L : 20000L) + 1000L * family + (line + 500);
-              m.p = c.p;
-              tracked.push_back(m);
-            }
-        out.slices[s].markersAtEndDiastole = static_cast<int>(tracked.size());
-        for (const TrackedMarker& m : tracked)
-          if (m.kind == "grid" && m.alive && m.visible)
-            atEndDiastole[m.id] = m.p;
-      } else {
-        if (fam.size() >= 2) {
-          trackGridMarkers(tracked, responses[0], responses[1], endo, epi,
-                           resumed ? o.resumeMove * minSpacing : maxMove);
-          resumed = false;
-          if (o.coherenceMove > 0)
-            dropIncoherentMarkers(tracked, minSpacing, o.coherenceMove * minSpacing);
-          recoverGridMarkers(tracked, responses[0], responses[1], endo, epi, minSpacing, o.recoveryMove * minSpacing);
-        }
-        for (int family = 0; family < static_cast<int>(std::min<std::size_t>(2, fam.size())); ++family)
-          for (const char* kind : {"endo", "epi"})
-            trackContourMarkers(tracked, contourTagCrossings(responses[family], kind[1] == 'n' ? endo : epi), kind,
-                                family, maxMove);
-      }
-      if (o.carryEndDiastolicEndocardium && i < sa.size() && f == (ed + 1) % frames && keep[i][ed] &&
-          !given[i].count(ed))
-        carryEndocardiumBack(tracked, atEndDiastole, bounds[i][f].endo, bounds[i][ed].endo);
-      // Placement with a narrower window: less averaging over the strain around the crossing.
-      std::vector<Eigen::Vector2d> placed;
-      for (const auto& m : tracked)
-        placed.push_back(m.p);
-      if (o.localisationSigmaFactor > 0 && fam.size() >= 2 && !std::exchange(onLattice, false)) {
-        GaborBankOptions narrow = o.gabor;
-        narrow.sigmaFactor = o.localisationSigmaFactor;
-        narrow.spacingSteps = narrow.angleSteps = 3;
-        const auto fine = gaborTagResponses(modulation, fam, narrow);
-        for (std::size_t k = 0; k < tracked.size(); ++k) {
-          Eigen::Vector2d p = tracked[k].p;
-          if (tracked[k].alive && tracked[k].kind == "grid" && refineTagCrossing(fine[0], fine[1], p) &&
-              (p - tracked[k].p).norm() < 1.0)
-            placed[k] = p;
-        }
-      }
-      // After the first frame, within a third of a pixel of the endocardium a grid marker is
-      // more often false than true (four sweeps: 59 % of those written there): a crossing in
-      // the blood just past the wall, whose tags have faded, is placed in the wall (0.35 px
-      // inward on average at the edges), and the endocardium found lies 0.1 px into the
-      // cavity. Not at the first frame, where the blood is tagged like the wall and each
-      // marker is written with the position it is embedded by; nor at the epicardium, where
-      // the tags go on beyond the wall and the markers lost outnumber those kept wrongly.
-      auto nearEndocardium = [&](const TrackedMarker& m, const Eigen::Vector2d& at) {
-        return !atStart && m.kind == "grid" && o.endocardialMarkerMargin > 0 &&
-               contourDistance(endo, at) < o.endocardialMarkerMargin;
-      };
-      for (std::size_t k = 0; k < tracked.size(); ++k)
-        if (const TrackedMarker& m = tracked[k]; m.alive && m.visible && !nearEndocardium(m, placed[k])) {
-          MarkerPoint p;
-          p.id = m.id;
-          p.slice = sl.name;
-          p.frame = f;
-          p.i = m.i;
-          p.j = m.j;
-          p.kind = m.kind;
-          p.u = placed[k].x();
-          p.v = placed[k].y();
-          p.x = sl.image.geometry.toPatient(p.u, p.v);
-          out.markers.push_back(p);
-        }
-      step(sl.name + " markers");
     }
   }
   // The SA contours of the frames kept, ahead of the long-axis ones (after the markers: the

@@ -1,5 +1,6 @@
 #include "tagmesh/segmentation/SegmentationAgreement.h"
 
+#include "tagmesh/segmentation/Contour2D.h"
 #include "tagmesh/segmentation/Error.h"
 
 #include <opencv2/imgproc.hpp>
@@ -47,30 +48,22 @@ bool isClosed(const Curve& c)
   return (c.front() - c.back()).norm() <= 2.5 * step;
 }
 
-double pointToCurve(const Eigen::Vector2d& p, const Curve& c, bool closed)
+// A one-point curve (a contour reduced to a dot) has no edge: its distance is to the point.
+double pointToCurve(const Eigen::Vector2d& p, const Contour2D& c)
 {
-  double best = 1e300;
-  const std::size_t n = c.size();
-  const std::size_t edges = closed ? n : n - 1;
-  for (std::size_t i = 0; i < edges; ++i) {
-    const Eigen::Vector2d a = c[i], b = c[(i + 1) % n];
-    const Eigen::Vector2d e = b - a;
-    const double t = e.squaredNorm() > 0 ? std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0) : 0.0;
-    best = std::min(best, (a + t * e - p).norm());
-  }
-  return n == 1 ? (p - c[0]).norm() : best;
+  return c.points.size() == 1 ? (p - c.points[0]).norm() : contourDistance(c, p);
 }
 
 double meanDistance(const Curve& a, const Curve& b)
 {
   if (a.empty() || b.empty())
     return a.empty() && b.empty() ? 0.0 : 1e9;
-  const bool ca = isClosed(a), cb = isClosed(b);
+  const Contour2D ca{a, isClosed(a)}, cb{b, isClosed(b)};
   double s = 0;
   for (const auto& p : a)
-    s += pointToCurve(p, b, cb);
+    s += pointToCurve(p, cb);
   for (const auto& p : b)
-    s += pointToCurve(p, a, ca);
+    s += pointToCurve(p, ca);
   return s / (a.size() + b.size());
 }
 

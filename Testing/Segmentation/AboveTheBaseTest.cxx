@@ -2,13 +2,13 @@
 // myocardium in those frames: they get no contours, whether the study has other slices to
 // compare the wall with or the basal slice is all there is; the frames the truth has the LV
 // in all keep theirs. ExampleData's SA01 is above the base for frames 4-10.
-#include "tagmesh/phantom/PhantomStudy.h"
 #include "tagmesh/segmentation/SegmentStudy.h"
 #include "tagmesh/test/TestSupport.h"
 
+#include "SweepStudy.h"
+
 #include <gtest/gtest.h>
 
-#include <cstdint>
 #include <set>
 
 using namespace tagmesh;
@@ -71,30 +71,10 @@ TEST(AboveTheBase, FramesPastTheBaseAreLeftOutWithOrWithoutOtherSlicesToCompare)
 // every frame the truth has the LV in keeps its contours.
 TEST(AboveTheBase, TheFramesHalfPastTheBaseBesideTheRunLeftOutAreLeftOutToo)
 {
-  struct Variant {
-    std::uint64_t seed;
-    double snr;
-    int sa, la, frames;
-    double pixel;
-    int columns, rows;
-    double spacing, angle;
-  };
-  for (const Variant& v : {Variant{20372, 25.8, 3, 3, 25, 1.811, 244, 218, 7.658, 22.37},
-                           Variant{90748, 7.5, 4, 0, 21, 1.616, 221, 184, 7.97, 6.392}}) {
+  for (const test::SweepVariant& v : {test::SweepVariant{20372, 25.8, 3, 3, 25, 1.811, 244, 218, 7.658, 22.37},
+                                      test::SweepVariant{90748, 7.5, 4, 0, 21, 1.616, 221, 184, 7.97, 6.392}}) {
     SCOPED_TRACE("seed " + std::to_string(v.seed));
-    phantom::PhantomOptions p;
-    p.seed = v.seed;
-    p.snr = v.snr;
-    p.saSlices = v.sa;
-    p.laSlices = v.la;
-    p.frames = v.frames;
-    p.pixelSize = v.pixel;
-    p.matrix = v.columns;
-    p.matrixRows = v.rows;
-    p.tagSpacing = v.spacing;
-    p.tagAngle = v.angle;
-    const std::filesystem::path dir = test::tempDir("half-past-the-base-" + std::to_string(v.seed));
-    phantom::writePhantomStudy(p, dir);
+    const std::filesystem::path dir = test::writeSweepStudy(v, "half-past-the-base");
     const Study study = loadStudy(dir);
     const std::set<int> truth = framesWithContours(readContours(dir / "truth/contours.csv"), "SA01");
     ASSERT_LT(truth.size(), static_cast<std::size_t>(v.frames)); // the base leaves SA01 in systole

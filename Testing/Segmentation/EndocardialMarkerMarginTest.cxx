@@ -64,9 +64,9 @@ TEST(EndocardialMarkerMargin, MarkersWithinItAreMoreOftenFalseAndLeavingThemOutR
   }
   const Counts a = score(all.markers, truth, radius), b = score(beyond, truth, radius);
   const int within = a.result - b.result, trueWithin = a.matched - b.matched;
-  ASSERT_GE(within, 20); // 37 of 4272
+  ASSERT_GE(within, 20); // 41 of 4283
   EXPECT_LT(trueWithin, 0.5 * within) << trueWithin << " of " << within << " true"; // 8
   const Counts d = score(segmentStudy(study).markers, truth, radius); // the default leaves them out
-  EXPECT_GT(d.precision(), a.precision() + 0.004); // 0.981 -> 0.988
+  EXPECT_GT(d.precision(), a.precision() + 0.004); // 0.979 -> 0.986
   EXPECT_GT(d.recall(), a.recall() - 0.01); // 0.971 -> 0.969
 }
