@@ -779,7 +779,9 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
     // markers are born in it: a first pass carries it, the second finds the markers in the
     // wall that is written. Born in the first wall, the crossings between the two were lost
     // in every frame (8 of 110 on a sweep study: recall 0.874 over all frames, 0.942 now).
-    const bool carry = o.carryEndDiastolicEndocardium && i < sa.size() && keep[i][ed] && !given[i].count(ed);
+    const int next = (ed + 1) % frames; // where the endocardium is carried back from
+    const bool carry = o.carryEndDiastolicEndocardium && i < sa.size() && next != ed && !given[i].count(ed) &&
+                       keep[i][ed] && !paused[i][ed] && keep[i][next] && !paused[i][next];
     std::map<int, Filtered> filtered;
     for (int pass = carry ? 0 : 1; pass < 2; ++pass) {
       const bool carrying = pass == 0;
@@ -855,12 +857,12 @@ StudySegmentation segmentStudy(const Study& study, const SegmentationOptions& o,
               trackContourMarkers(tracked, contourTagCrossings(responses[family], kind[1] == 'n' ? endo : epi), kind,
                                   family, maxMove);
         }
-        if (carrying && f == ed)
-          continue;
-        if (carrying) { // the frame after end-diastole
-          if (f == (ed + 1) % frames)
-            carryEndocardiumBack(tracked, atEndDiastole, bounds[i][f].endo, bounds[i][ed].endo);
-          break;
+        if (carrying) {
+          if (f == next) {
+            carryEndocardiumBack(tracked, atEndDiastole, bounds[i][next].endo, bounds[i][ed].endo);
+            break;
+          }
+          continue; // end-diastole: its markers are born again in the second pass
         }
         // Placement with a narrower window: less averaging over the strain around the crossing.
         std::vector<Eigen::Vector2d> placed;
